@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(deixis VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DEIXIS_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(DEIXIS_BUILD_BENCH "Build the Google Benchmark suites" ON)
+option(DEIXIS_WERROR "Treat warnings as errors" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(TBB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+
+add_compile_options(-Wall -Wextra)
+if(DEIXIS_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Code version recorded in every result set.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE DEIXIS_GIT_VERSION
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT DEIXIS_GIT_VERSION)
+  set(DEIXIS_GIT_VERSION "unknown")
+endif()
+
+# One static library per module under src/; a module links only the modules
+# listed before it (DESIGN.md), so dependencies point one way.
+function(deixis_module name)
+  cmake_parse_arguments(M "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(deixis_${name} STATIC ${srcs})
+  target_include_directories(deixis_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(deixis_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  set_target_properties(deixis_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+deixis_module(common DEPS Eigen3::Eigen fmt::fmt PRIVATE_DEPS PkgConfig::XXHASH)
+target_compile_definitions(deixis_common PRIVATE DEIXIS_VERSION="${PROJECT_VERSION}" DEIXIS_GIT_VERSION="${DEIXIS_GIT_VERSION}")
+deixis_module(geometry DEPS deixis_common PRIVATE_DEPS CGAL::CGAL)
+deixis_module(world DEPS deixis_geometry)
+deixis_module(render DEPS deixis_world)
+deixis_module(load DEPS deixis_world PRIVATE_DEPS yaml-cpp)
+
+add_library(deixis_core INTERFACE)
+target_link_libraries(deixis_core INTERFACE deixis_load deixis_render)
+
+add_subdirectory(app)
+
+if(DEIXIS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DEIXIS_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

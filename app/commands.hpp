@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand registers itself on the CLI11 app; its callback stores the
+// process exit code (0 ok, 1 failure or invalid input, 2 usage error).
+#include <CLI/CLI.hpp>
+
+namespace deixis::app {
+
+void add_validate(CLI::App& app, int& exit_code);
+void add_draw(CLI::App& app, int& exit_code);
+
+}  // namespace deixis::app

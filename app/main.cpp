@@ -1,0 +1,37 @@
+// deixis: batch experiment harness for deictic navigation primitives.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "common/diagnostic.hpp"
+#include "common/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"deixis: catalog deictic navigation primitives across environments"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", deixis::version() + " (" + deixis::code_version() + ")");
+  int exit_code = 0;
+  deixis::app::add_validate(app, exit_code);
+  deixis::app::add_draw(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const deixis::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "deixis: error: %s\n", e.what());
+    return 1;
+  }
+  return exit_code;
+}

@@ -1,0 +1,79 @@
+// Polygon validity with exact predicates. Callers guarantee finite input: in
+// Release builds CGAL's own precondition checks are compiled out.
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include "geometry/cgal_kernel.hpp"
+#include "geometry/polygon.hpp"
+
+namespace deixis::geo {
+namespace {
+std::vector<cgal::Point> to_points(const Ring& r) {
+  std::vector<cgal::Point> pts;
+  pts.reserve(r.size());
+  for (const auto& p : r) pts.emplace_back(p.x(), p.y());
+  return pts;
+}
+}  // namespace
+
+bool is_simple(const Ring& r) {
+  if (r.size() < 3) return false;
+  const auto pts = to_points(r);
+  return CGAL::is_simple_2(pts.begin(), pts.end(), cgal::Kernel());
+}
+
+std::vector<std::pair<int, int>> self_intersections(const Ring& r, int max_pairs) {
+  std::vector<std::pair<int, int>> out;
+  const int n = static_cast<int>(r.size());
+  const auto pts = to_points(r);
+  for (int i = 0; i < n; ++i) {
+    const cgal::Seg si(pts[i], pts[(i + 1) % n]);
+    for (int j = i + 1; j < n; ++j) {
+      const bool adjacent = (j == i + 1) || (i == 0 && j == n - 1);
+      const cgal::Seg sj(pts[j], pts[(j + 1) % n]);
+      if (adjacent) {
+        // Adjacent edges share one vertex; they are bad only if they overlap (fold back).
+        const auto& shared = (j == i + 1) ? pts[j] : pts[0];
+        const auto& p = (j == i + 1) ? pts[i] : pts[1];
+        const auto& q = (j == i + 1) ? pts[(j + 1) % n] : pts[n - 1];
+        if (CGAL::collinear(p, shared, q) && !CGAL::collinear_are_strictly_ordered_along_line(p, shared, q))
+          out.emplace_back(i, j);
+      } else if (CGAL::do_intersect(si, sj)) {
+        out.emplace_back(i, j);
+      }
+      if (static_cast<int>(out.size()) >= max_pairs) return out;
+    }
+  }
+  return out;
+}
+
+bool ring_inside(const Ring& outer, const Ring& inner) {
+  const auto po = to_points(outer);
+  for (const auto& p : inner) {
+    const auto side = CGAL::bounded_side_2(po.begin(), po.end(), cgal::Point(p.x(), p.y()), cgal::Kernel());
+    if (side == CGAL::ON_UNBOUNDED_SIDE) return false;
+  }
+  const auto pi = to_points(inner);
+  const size_t no = po.size(), ni = pi.size();
+  for (size_t i = 0; i < ni; ++i) {
+    const cgal::Seg a(pi[i], pi[(i + 1) % ni]);
+    for (size_t j = 0; j < no; ++j) {
+      const cgal::Seg b(po[j], po[(j + 1) % no]);
+      if (!CGAL::do_intersect(a, b)) continue;
+      // Touching the wall is allowed (a cupboard against it); crossing is not.
+      const auto o1 = CGAL::orientation(b.source(), b.target(), a.source());
+      const auto o2 = CGAL::orientation(b.source(), b.target(), a.target());
+      const auto o3 = CGAL::orientation(a.source(), a.target(), b.source());
+      const auto o4 = CGAL::orientation(a.source(), a.target(), b.target());
+      if (o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR &&
+          o1 != o2 && o3 != o4)
+        return false;
+    }
+    // The edge midpoint must not lie outside (catches an edge leaving through a vertex).
+    const cgal::Point mid = CGAL::midpoint(a.source(), a.target());
+    if (CGAL::bounded_side_2(po.begin(), po.end(), mid, cgal::Kernel()) == CGAL::ON_UNBOUNDED_SIDE) return false;
+  }
+  return true;
+}
+
+}  // namespace deixis::geo

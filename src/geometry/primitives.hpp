@@ -1,0 +1,40 @@
+#pragma once
+// Closed-form segment and point queries on plain doubles (no allocation, inlinable).
+#include <algorithm>
+#include <cmath>
+
+#include "geometry/types.hpp"
+
+namespace deixis::geo {
+
+// Squared distance from point (px,py) to segment s.
+inline double dist2_point_segment(double px, double py, const Segment& s) {
+  const double dx = s.bx - s.ax, dy = s.by - s.ay;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((px - s.ax) * dx + (py - s.ay) * dy) / len2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  const double qx = s.ax + t * dx - px, qy = s.ay + t * dy - py;
+  return qx * qx + qy * qy;
+}
+
+// True when segments p0p1 and q0q1 cross properly: each strictly separates the
+// other's endpoints. Touching, grazing and collinear overlap do not count, so a
+// sight line that grazes a corner or runs along a face stays clear.
+inline bool segments_cross(double p0x, double p0y, double p1x, double p1y, const Segment& q) {
+  const double rx = p1x - p0x, ry = p1y - p0y;
+  const double d1 = cross(rx, ry, q.ax - p0x, q.ay - p0y);
+  const double d2 = cross(rx, ry, q.bx - p0x, q.by - p0y);
+  if ((d1 > 0) == (d2 > 0) || d1 == 0 || d2 == 0) return false;
+  const double sx = q.bx - q.ax, sy = q.by - q.ay;
+  const double d3 = cross(sx, sy, p0x - q.ax, p0y - q.ay);
+  const double d4 = cross(sx, sy, p1x - q.ax, p1y - q.ay);
+  return (d3 > 0) != (d4 > 0) && d3 != 0 && d4 != 0;
+}
+
+// True when the closed segments touch or cross (any common point).
+bool segments_intersect(const Segment& p, const Segment& q);
+
+// Squared distance between two segments (0 when they intersect).
+double dist2_segment_segment(const Segment& p, const Segment& q);
+
+}  // namespace deixis::geo

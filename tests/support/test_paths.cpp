@@ -1,0 +1,90 @@
+#include "support/test_paths.hpp"
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace deixis::test {
+
+namespace fs = std::filesystem;
+
+std::string source_dir() { return DEIXIS_SOURCE_DIR; }
+std::string source_path(const std::string& rel) { return source_dir() + "/" + rel; }
+std::string deixis_binary() { return DEIXIS_BINARY; }
+
+namespace {
+struct TempDirs {
+  std::vector<std::string> dirs;
+  ~TempDirs() {
+    if (std::getenv("DEIXIS_KEEP_TEST_FILES")) return;
+    for (const auto& d : dirs) {
+      std::error_code ec;
+      fs::remove_all(d, ec);
+    }
+  }
+};
+TempDirs& temp_dirs() {
+  static TempDirs t;
+  return t;
+}
+}  // namespace
+
+std::string temp_dir(const std::string& tag) {
+  std::string templ = (fs::temp_directory_path() / ("deixis-" + tag + "-XXXXXX")).string();
+  char* d = mkdtemp(templ.data());
+  if (!d) throw std::runtime_error("mkdtemp failed");
+  temp_dirs().dirs.push_back(d);
+  return d;
+}
+
+std::string write_temp_file(const std::string& dir, const std::string& name, const std::string& content) {
+  const std::string p = dir + "/" + name;
+  std::ofstream o(p, std::ios::binary);
+  o << content;
+  return p;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+RunResult run_deixis(const std::vector<std::string>& args, const std::string& cwd) {
+  const std::string dir = temp_dir("run");
+  const std::string out_path = dir + "/out", err_path = dir + "/err";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(127);
+    const int o = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(o, 1);
+    dup2(e, 2);
+    const int in = open("/dev/null", O_RDONLY);
+    dup2(in, 0);
+    std::vector<char*> argv;
+    std::string bin = deixis_binary();
+    argv.push_back(bin.data());
+    std::vector<std::string> copy = args;
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(bin.c_str(), argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  RunResult r;
+  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  r.out = read_file(out_path);
+  r.err = read_file(err_path);
+  return r;
+}
+
+}  // namespace deixis::test
