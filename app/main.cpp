@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   deixis::app::add_validate(app, exit_code);
   deixis::app::add_draw(app, exit_code);
+  deixis::app::add_episode(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -29,6 +30,9 @@ int main(int argc, char** argv) {
   } catch (const deixis::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "deixis: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "deixis: error: %s\n", e.what());
     return 1;

@@ -73,6 +73,8 @@ void read_environment(Ctx& ctx, const YAML::Node& root, world::Environment& env,
       ob.id = string_field(o, "id", false).value_or(fmt::format("obstacle_{}", env.obstacles.size()));
       if (auto poly = o.get("polygon", true))
         if (auto r = read_ring(ctx, *poly, o.child("polygon"))) ob.polygon = *r;
+      if (auto occ = o.get("occludes", false))
+        if (auto b = read_bool(ctx, *occ, o.child("occludes"))) ob.occludes = *b;
       o.finish();
       env.obstacles.push_back(std::move(ob));
     });

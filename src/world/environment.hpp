@@ -15,6 +15,7 @@ using geo::Vec2;
 struct Obstacle {
   std::string id;
   Ring polygon;  // solid, inside the boundary
+  bool occludes = true;  // false: lower than the cameras (a coffee table, a rock): blocks the robot, not the view
 };
 
 // Scripted landmark motion (the paper's moving target). Time t in seconds from episode start.

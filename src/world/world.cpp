@@ -16,7 +16,18 @@ std::vector<geo::Segment> wall_segments(const Environment& env) {
 
 World::World(Environment env, double cell_size)
     : env_(std::move(env)), index_(wall_segments(env_), cell_size) {
-  for (const auto& o : env_.obstacles) obstacle_boxes_.push_back(geo::bounding_box(o.polygon));
+  bool all_occlude = true;
+  for (const auto& o : env_.obstacles) {
+    obstacle_boxes_.push_back(geo::bounding_box(o.polygon));
+    all_occlude = all_occlude && o.occludes;
+  }
+  if (!all_occlude) {
+    std::vector<geo::Segment> segs;
+    geo::append_edges(env_.boundary, segs);
+    for (const auto& o : env_.obstacles)
+      if (o.occludes) geo::append_edges(o.polygon, segs);
+    sight_ = std::make_shared<const geo::WallIndex>(std::move(segs), index_.cell_size());
+  }
 }
 
 bool World::inside_or_on_walls(Vec2 p, double tol) const {
@@ -46,7 +57,7 @@ bool World::line_of_sight(Vec2 from, Vec2 to) const {
   if (len < 1e-9) return true;
   const Vec2 e = d * (1e-6 / len);
   const Vec2 a = from + e, b = to - e;
-  return index_.segment_clear(a.x(), a.y(), b.x(), b.y());
+  return sight_walls().segment_clear(a.x(), a.y(), b.x(), b.y());
 }
 
 bool World::on_visible_side(const Landmark& l, Vec2 pos, Vec2 from) {

@@ -14,6 +14,8 @@ class World {
 
   const Environment& env() const { return env_; }
   const geo::WallIndex& walls() const { return index_; }
+  // The walls that block sight (all but the non-occluding obstacles).
+  const geo::WallIndex& sight_walls() const { return sight_ ? *sight_ : index_; }
 
   // Inside the boundary, outside every obstacle, and at least `clearance` from every wall.
   bool in_free_space(Vec2 p, double clearance = 0.0) const;
@@ -27,6 +29,7 @@ class World {
  private:
   Environment env_;
   geo::WallIndex index_;
+  std::shared_ptr<const geo::WallIndex> sight_;  // null when every wall occludes
   std::vector<geo::Box> obstacle_boxes_;
 };
 

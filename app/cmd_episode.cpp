@@ -1,0 +1,142 @@
+// deixis episode: one episode from a start through given commands (or a plan).
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "app/output.hpp"
+#include "common/angles.hpp"
+#include "common/csv.hpp"
+#include "experiment/overrides.hpp"
+#include "load/environment_file.hpp"
+#include "load/primitives_file.hpp"
+#include "load/robot_file.hpp"
+#include "render/svg_map.hpp"
+#include "sim/episode.hpp"
+
+namespace deixis::app {
+
+namespace {
+
+struct EpisodeArgs {
+  std::string env, start, goal, commands, robot = "crisman1993", catalog_dir = "catalog", trace, svg, noise = "on";
+  std::vector<std::string> params;
+  std::uint64_t seed = 1;
+  bool json = false;
+};
+
+std::string trace_csv(const std::vector<sim::TraceRow>& rows) {
+  std::string out = "t,x,y,heading_deg,head_pan_deg,cam_left_deg,cam_right_deg,speed,command_index,target_seen,"
+                    "target_x,target_y,est_bearing_deg,est_range_m,steer_deg,nearest_sonar_m\n";
+  for (const auto& r : rows)
+    out += fmt::format("{:.3f},{:.4f},{:.4f},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f},{},{},{:.4f},{:.4f},{:.3f},{:.4f},{:.3f},{:.4f}\n",
+                       r.t, r.x, r.y, rad2deg(r.heading), rad2deg(r.head_pan), rad2deg(r.cam_left),
+                       rad2deg(r.cam_right), r.speed, r.command_index, r.target_seen ? 1 : 0, r.target_x, r.target_y,
+                       rad2deg(r.est_bearing), r.est_range, rad2deg(r.steer), r.nearest_sonar);
+  return out;
+}
+
+int run_episode(const EpisodeArgs& a) {
+  const auto env = load::load_environment(a.env);
+  auto robot = load::load_robot(load::robot_path(a.robot, a.catalog_dir));
+  auto catalog = load::load_primitive_catalog(a.catalog_dir + "/primitives.yaml");
+  for (const auto& p : a.params) {
+    const auto [key, value] = experiment::parse_assignment(p);
+    experiment::apply_override(robot, catalog, key, value);
+  }
+  const world::Start* start = env.find_start(a.start);
+  if (!start) throw std::invalid_argument(fmt::format("{}: no start named '{}'", a.env, a.start));
+  const world::Goal* goal = nullptr;
+  if (!a.goal.empty()) {
+    goal = env.find_goal(a.goal);
+    if (!goal) throw std::invalid_argument(fmt::format("{}: no goal named '{}'", a.env, a.goal));
+  }
+  std::string err;
+  auto cmds = sim::parse_commands(a.commands, &err);
+  if (!cmds) throw std::invalid_argument(err);
+
+  const world::World world(env);
+  const sim::Simulator sim(world, robot, catalog);
+  for (const auto& c : *cmds) sim.check(c);
+  sim::Options opt;
+  opt.noise = a.noise == "on";
+  opt.seed = a.seed;
+  opt.trace = !a.trace.empty() || !a.svg.empty();
+  const auto r = sim.run(sim::start_state(*start), *cmds, opt, goal);
+
+  if (!a.trace.empty()) write_file_atomic(a.trace, trace_csv(r.trace));
+  if (!a.svg.empty()) {
+    render::SvgPath path;
+    for (const auto& row : r.trace) path.points.emplace_back(row.x, row.y);
+    path.points.emplace_back(r.final_state.x, r.final_state.y);
+    const double every = 1.0;  // s between robot outlines
+    double next = 0;
+    for (const auto& row : r.trace)
+      if (row.t >= next) {
+        path.poses_xy.emplace_back(row.x, row.y);
+        path.poses_heading.push_back(row.heading);
+        next = row.t + every;
+      }
+    path.robot_radius = robot.radius;
+    path.markers = r.command_starts;
+    for (const auto& c : *cmds) path.marker_titles.push_back(sim::to_string(c));
+    write_file_atomic(a.svg, render::svg_map(env, {}, {path}));
+  }
+  const bool success = r.outcome == sim::Outcome::reached;
+  if (a.json) {
+    nlohmann::json j;
+    j["success"] = success;
+    j["reason"] = std::string(sim::to_string(r.outcome));
+    j["detail"] = r.detail;
+    j["environment"] = env.name;
+    j["start"] = a.start;
+    j["goal"] = a.goal;
+    j["seed"] = a.seed;
+    j["noise"] = opt.noise;
+    auto& cl = j["commands"] = nlohmann::json::array();
+    for (const auto& c : *cmds) {
+      nlohmann::json o{{"primitive", c.primitive}, {"landmark", c.landmarks.front()}};
+      if (c.landmarks.size() > 1) o["landmarks"] = c.landmarks;
+      cl.push_back(o);
+    }
+    j["commands_completed"] = r.commands_completed;
+    j["sim_time_s"] = r.sim_time_s;
+    j["path_length_m"] = r.path_length_m;
+    j["min_clearance_m"] = r.min_clearance_m;
+    j["steps"] = r.steps;
+    j["final_pose"] = {{"x", r.final_state.x}, {"y", r.final_state.y}, {"heading_deg", rad2deg(r.final_state.heading)}};
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::printf("%s: %s%s\n  %d/%zu commands, %.1f s simulated, %.2f m driven, min clearance %.2f m\n",
+                success ? "success" : "failure", std::string(sim::to_string(r.outcome)).c_str(),
+                r.detail.empty() ? "" : (" (" + r.detail + ")").c_str(), r.commands_completed, cmds->size(),
+                r.sim_time_s, r.path_length_m, r.min_clearance_m);
+  }
+  return success ? 0 : 1;
+}
+
+}  // namespace
+
+void add_episode(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<EpisodeArgs>();
+  auto* cmd = app.add_subcommand("episode", "Run one episode from a start through a list of commands");
+  cmd->add_option("--env", a->env, "Environment YAML file")->required();
+  cmd->add_option("--start", a->start, "Start id")->required();
+  cmd->add_option("--goal", a->goal, "Goal id (decides reached vs missed_goal)");
+  cmd->add_option("--commands", a->commands, "Commands P:L[,P:L...], e.g. approach:tv (go_between:L1+L2)")->required();
+  cmd->add_option("--robot", a->robot, "Robot profile name or file")->capture_default_str();
+  cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/)")->capture_default_str();
+  cmd->add_option("--param", a->params, "Override KEY=VALUE, e.g. robot.joints.head_pan.rate=5 (repeatable)");
+  cmd->add_option("--seed", a->seed, "Noise seed")->capture_default_str();
+  cmd->add_option("--noise", a->noise, "Sensor noise")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
+  cmd->add_option("--trace", a->trace, "Write the per-step trace CSV here");
+  cmd->add_option("--svg", a->svg, "Write the map with the path here");
+  cmd->add_flag("--json", a->json, "Print the result as JSON");
+  cmd->callback([a, &exit_code] { exit_code = run_episode(*a); });
+}
+
+}  // namespace deixis::app

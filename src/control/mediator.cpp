@@ -1,0 +1,73 @@
+#include "control/mediator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/angles.hpp"
+
+namespace deixis::control {
+
+namespace {
+// Readings of the sensors whose axes lie within `half` of direction a.
+double min_reading_near(const sensors::SonarRing& ring, const sensors::SonarScan& scan, double a, double half) {
+  double m = ring.config().max_range;
+  for (int i = 0; i < scan.count; ++i)
+    if (std::abs(wrap_pi(ring.sensor_angle(i) - a)) <= half + 1e-9) m = std::min(m, scan.range[i]);
+  return m;
+}
+}  // namespace
+
+MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& ring, const sensors::SonarScan& scan,
+                       const MediatorInput& in) {
+  const auto& m = p.mediator;
+  const double step = m.steering_step;
+  // An obstacle blocks only if it is nearer than the target (a target on a wall
+  // stands in front of that wall).
+  const double block_at = std::min(m.safety_distance + m.lookahead * in.speed, in.target_range - 0.3);
+  auto clear = [&](double a) {
+    int first, n;
+    ring.sensors_covering(a, first, n);
+    for (int k = 0; k < n; ++k)
+      if (scan.range[(first + k) % scan.count] < block_at) return false;
+    // Room for the body: nothing very close on either side of the direction.
+    return min_reading_near(ring, scan, a, kPi / 4) >= std::min(m.side_distance, in.target_range - 0.1);
+  };
+  MediatorOutput out;
+  const int kmax = static_cast<int>(std::floor(kPi / step + 1e-9));
+  bool found = false;
+  for (int k = 0; k <= kmax && !found; ++k) {
+    const int first = in.prefer_side < 0 ? -1 : 1;
+    for (int sgn : {first, -first}) {
+      if (k == 0 && sgn != first) continue;
+      const double a = wrap_pi(in.goal_bearing + sgn * k * step);
+      if (clear(a)) {
+        out.steer = a;
+        out.step = sgn * k;
+        found = true;
+        break;
+      }
+    }
+  }
+  if (!found) {
+    // Boxed in: turn in place toward the most open direction.
+    double best = -1;
+    for (int i = 0; i < scan.count; ++i)
+      if (scan.range[i] > best) best = scan.range[i], out.steer = wrap_pi(ring.sensor_angle(i));
+    out.blocked = true;
+    out.speed = 0;
+    return out;
+  }
+  // Slower when closer: speed grows with the free distance ahead of the body.
+  // Both where it will go and where it is going now (the base turns slowly).
+  const double ahead = std::min(min_reading_near(ring, scan, out.steer, kPi / 4), min_reading_near(ring, scan, 0.0, kPi / 4));
+  double v = std::min(p.max_speed, m.speed_gain * std::max(0.0, ahead - p.radius));
+  v = std::min(v, m.target_gain * std::max(0.0, in.stop_range));
+  v = std::min(v, in.speed_cap);
+  // The base turns slowly (30 deg/s): hold speed back while the heading is far off.
+  v *= std::max(0.0, std::cos(std::min(std::abs(out.steer), kPi / 2)));
+  if (in.stop_range > 0.02) v = std::max(v, std::min(m.min_speed, in.stop_range));
+  out.speed = std::max(0.0, v);
+  return out;
+}
+
+}  // namespace deixis::control

@@ -1,0 +1,44 @@
+#pragma once
+// The tracker of the paper's section 4.1: each camera pans to centre the
+// target in its image, the head pans to face it (the camera pans become equal
+// and opposite), and the target's bearing and range relative to the base come
+// from the head and camera pans (range from stereo vergence). It knows only
+// its images and its own joint angles; never world coordinates.
+#include "robot/profile.hpp"
+#include "sensors/camera.hpp"
+
+namespace deixis::control {
+
+struct TargetEstimate {
+  bool valid = false;     // false until the target has been seen once
+  double bearing = 0;     // rad, relative to the base heading (CCW positive)
+  double range = 0;       // m, from vergence; tracking_range when the rays do not converge
+  double unseen_for = 0;  // s since both cameras last saw it
+};
+
+struct HeadAngles {
+  double cam_left = 0, cam_right = 0;  // rad, relative to the head
+  double head = 0;                     // rad, relative to the base
+};
+
+struct TrackerOutput {
+  HeadAngles desired;
+  TargetEstimate estimate;
+};
+
+class Tracker {
+ public:
+  // The operator points at a target: its rough bearing from the base (rad). Range unknown.
+  void cue(double bearing, double tracking_range);
+  // One control period: images from both cameras taken at `now`, joint angles, and
+  // how far the base turned since the last update (rad, proprioception).
+  TrackerOutput update(const robot::RobotProfile& p, const HeadAngles& now, const sensors::ImageObservation& left,
+                       const sensors::ImageObservation& right, double base_turned, double dt);
+  const TargetEstimate& estimate() const { return est_; }
+
+ private:
+  TargetEstimate est_;
+  bool seen_once_ = false;
+};
+
+}  // namespace deixis::control

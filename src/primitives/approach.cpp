@@ -1,0 +1,19 @@
+// approach(L): pursue the landmark until within the stop distance (the paper's primitive).
+#include "primitives/builtin.hpp"
+
+namespace deixis::primitives {
+
+std::string_view Approach::name() const { return "approach"; }
+std::string_view Approach::description() const { return "approach the landmark"; }
+std::vector<std::string> Approach::keys() const { return {"stop_distance_m", "timeout_s"}; }
+
+Guidance Approach::guide(const Params& p, const Percept& in, Memory&) const {
+  Guidance g;
+  g.goal_bearing = in.target.bearing;
+  g.target_range = in.target.range;
+  g.stop_range = in.target.range - p.stop_distance;
+  g.done = in.target.range <= p.stop_distance + 0.05;
+  return g;
+}
+
+}  // namespace deixis::primitives

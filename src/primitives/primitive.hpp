@@ -1,0 +1,64 @@
+#pragma once
+// A deictic primitive: a small controller goal for the mediator and a
+// termination test, both computed from the tracker's estimate of its target
+// (bearing and range relative to the base) and the robot's own odometry.
+//
+// Adding a primitive: one file here defining a class derived from Primitive,
+// one line in registry.cpp, and an entry in catalog/primitives.yaml
+// (docs/primitives.md).
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "control/tracker.hpp"
+
+namespace deixis::primitives {
+
+// Parameters from catalog/primitives.yaml. Each primitive reads those it names in keys().
+struct Params {
+  double stop_distance = 1.0;  // m: approach ends this close to its target
+  double clearance = 1.0;      // m: lateral distance kept when passing a landmark
+  double overshoot = 1.0;      // m: go_between drives this far past the midpoint
+  double tolerance = 0.0873;   // rad: face ends when the target is this close to straight ahead
+  double timeout = 60.0;       // s: the command's budget of simulated time
+};
+
+// What the primitive sees each control period (no world coordinates).
+struct Percept {
+  control::TargetEstimate target;  // the tracked point (for go_between, the midpoint of its two landmarks)
+  double travelled = 0;            // m, odometry since the command began
+  double time = 0;                 // s since the command began
+  double speed = 0;                // m/s, current forward speed
+};
+
+// Per-command memory a primitive may keep between periods.
+struct Memory {
+  int phase = 0;
+  double mark = 0;
+  double value = 0;
+};
+
+struct Guidance {
+  double goal_bearing = 0;     // rad, relative to the base: where to head
+  double target_range = 1e9;   // m: for the mediator's blocking rule
+  double stop_range = 1e9;     // m still to drive before stopping (speed falls to 0 there)
+  double speed_cap = 1e9;      // m/s
+  bool turn_in_place = false;  // speed 0, only turn
+  bool done = false;           // termination test passed: brake and end
+};
+
+class Primitive {
+ public:
+  virtual ~Primitive() = default;
+  virtual std::string_view name() const = 0;
+  virtual std::string_view description() const = 0;
+  virtual int landmark_count() const { return 1; }   // 2 for go_between
+  virtual std::vector<std::string> keys() const = 0;  // the Params it uses, as named in the catalog
+  virtual Guidance guide(const Params& p, const Percept& in, Memory& mem) const = 0;
+};
+
+// All registered primitives, by name.
+const std::vector<const Primitive*>& registry();
+const Primitive* find(std::string_view name);
+
+}  // namespace deixis::primitives

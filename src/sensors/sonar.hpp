@@ -1,0 +1,54 @@
+#pragma once
+// The sonar ring: `count` sensors evenly spaced around the base (sensor 0
+// facing forward, counter-clockwise), each reporting the nearest wall point
+// inside its cone. Exact model (default): the cones are cut into angular bins
+// at every cone edge, and each wall near the robot is clipped to the bins it
+// spans, so each reading is the true nearest point in the cone. The paper's
+// cheap model (corners): only polygon corners, plus edges interpolated
+// between two corners in range.
+#include <array>
+#include <vector>
+
+#include "common/rng.hpp"
+#include "geometry/wall_index.hpp"
+#include "robot/profile.hpp"
+
+namespace deixis::sensors {
+
+constexpr int kMaxSonars = 64;
+
+struct SonarScan {
+  int count = 0;
+  std::array<double, kMaxSonars> range{};  // m, max_range when nothing echoes
+  double nearest() const;                  // min over all sensors
+};
+
+class SonarRing {
+ public:
+  explicit SonarRing(const robot::Sonar& cfg);
+  const robot::Sonar& config() const { return cfg_; }
+  int count() const { return cfg_.count; }
+  double sensor_angle(int i) const { return sensor_angle_[i]; }  // rad, relative to the heading, in [0, 2pi)
+
+  // Noise-free readings from the robot at (x, y) with heading (world frame).
+  void scan(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
+  // Adds Gaussian noise and clips to [min_range, max_range].
+  void add_noise(SonarScan& s, Rng& rng) const;
+  // Sensors whose cone contains direction a (rad, robot frame): first index and how many (circular).
+  void sensors_covering(double a, int& first, int& n) const;
+
+ private:
+  void scan_exact(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
+  void scan_corners(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
+  int bin_of(double a) const;  // a in [0, 2pi)
+
+  robot::Sonar cfg_;
+  std::vector<double> sensor_angle_;
+  std::vector<double> edge_;              // bin start angles, sorted, in [0, 2pi)
+  std::vector<double> edge_ux_, edge_uy_; // unit vectors of the bin edges
+  std::vector<int> bin_first_sensor_;     // sensors covering each bin: [first, first + n) circular
+  std::vector<int> bin_sensor_count_;
+  double spacing_ = 0;
+};
+
+}  // namespace deixis::sensors

@@ -1,0 +1,338 @@
+#include "sim/episode.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "common/angles.hpp"
+#include "control/mediator.hpp"
+#include "control/tracker.hpp"
+#include "sensors/camera.hpp"
+
+namespace deixis::sim {
+
+std::string to_string(const Command& c) {
+  std::string s = c.primitive + ":";
+  for (size_t i = 0; i < c.landmarks.size(); ++i) s += (i ? "+" : "") + c.landmarks[i];
+  return s;
+}
+
+std::optional<Command> parse_command(std::string_view text, std::string* error) {
+  const auto colon = text.find(':');
+  if (colon == std::string_view::npos || colon == 0 || colon + 1 >= text.size()) {
+    if (error) *error = fmt::format("'{}' is not PRIMITIVE:LANDMARK (e.g. approach:tv)", text);
+    return std::nullopt;
+  }
+  Command c;
+  c.primitive = std::string(text.substr(0, colon));
+  std::string_view rest = text.substr(colon + 1);
+  while (true) {
+    const auto plus = rest.find('+');
+    std::string_view part = rest.substr(0, plus);
+    if (part.empty()) {
+      if (error) *error = fmt::format("'{}' has an empty landmark name", text);
+      return std::nullopt;
+    }
+    c.landmarks.emplace_back(part);
+    if (plus == std::string_view::npos) break;
+    rest = rest.substr(plus + 1);
+  }
+  return c;
+}
+
+std::optional<std::vector<Command>> parse_commands(std::string_view text, std::string* error) {
+  std::vector<Command> out;
+  size_t pos = 0;
+  while (pos <= text.size()) {
+    const auto comma = text.find(',', pos);
+    auto c = parse_command(text.substr(pos, comma == std::string_view::npos ? std::string_view::npos : comma - pos), error);
+    if (!c) return std::nullopt;
+    out.push_back(std::move(*c));
+    if (comma == std::string_view::npos) break;
+    pos = comma + 1;
+  }
+  return out;
+}
+
+std::string_view to_string(Outcome o) {
+  switch (o) {
+    case Outcome::reached: return "reached";
+    case Outcome::missed_goal: return "missed_goal";
+    case Outcome::collision: return "collision";
+    case Outcome::target_lost: return "target_lost";
+    case Outcome::stuck: return "stuck";
+    case Outcome::timeout: return "timeout";
+  }
+  return "unknown";
+}
+
+RobotState start_state(const world::Start& s) {
+  RobotState r;
+  r.x = s.at.x();
+  r.y = s.at.y();
+  r.heading = s.heading;
+  return r;
+}
+
+Simulator::Simulator(const world::World& w, const robot::RobotProfile& p, const primitives::Catalog& c)
+    : world_(w), profile_(p), catalog_(c), ring_(p.sonar) {}
+
+void Simulator::check(const Command& c) const {
+  const auto* e = catalog_.find(c.primitive);
+  if (!e) throw std::invalid_argument(fmt::format("unknown primitive '{}'", c.primitive));
+  const int need = e->impl->landmark_count();
+  if (static_cast<int>(c.landmarks.size()) != need)
+    throw std::invalid_argument(fmt::format("{} takes {} landmark{}, got {}", c.primitive, need, need == 1 ? "" : "s",
+                                            c.landmarks.size()));
+  for (const auto& l : c.landmarks)
+    if (!world_.env().find_landmark(l))
+      throw std::invalid_argument(fmt::format("unknown landmark '{}' in environment '{}'", l, world_.env().name));
+}
+
+world::Vec2 Simulator::target_point(const std::vector<const world::Landmark*>& ls, double t) const {
+  world::Vec2 sum(0, 0);
+  for (const auto* l : ls) sum += world::landmark_position(*l, t);
+  return sum / static_cast<double>(ls.size());
+}
+
+bool Simulator::in_sight(const std::vector<const world::Landmark*>& ls, world::Vec2 from, double t) const {
+  for (const auto* l : ls)
+    if (!sensors::landmark_in_sight(world_, *l, world::landmark_position(*l, t), from, profile_.tracking_range))
+      return false;
+  return true;
+}
+
+namespace {
+
+struct CameraSet {
+  sensors::CameraPose left, right;
+};
+
+CameraSet camera_poses(const robot::RobotProfile& p, const RobotState& s) {
+  const double h = s.heading + s.head.angle;
+  const double ox = -std::sin(h) * p.stereo_baseline / 2, oy = std::cos(h) * p.stereo_baseline / 2;
+  return {{s.x + ox, s.y + oy, h + s.cam_left.angle}, {s.x - ox, s.y - oy, h + s.cam_right.angle}};
+}
+
+// The image of a command's target: one landmark, or the mean of two (both must show).
+sensors::ImageObservation look(const Simulator& sim, const std::vector<const world::Landmark*>& ls,
+                               const sensors::CameraPose& cam, double t, Rng* rng) {
+  const world::Vec2 from(cam.x, cam.y);
+  if (!sim.in_sight(ls, from, t)) return {};
+  if (ls.size() == 1) return sensors::observe(sim.profile().camera, cam, world::landmark_position(*ls[0], t), rng);
+  double sum = 0;
+  for (const auto* l : ls) {
+    const auto o = sensors::observe(sim.profile().camera, cam, world::landmark_position(*l, t), rng);
+    if (!o.seen) return {};
+    sum += o.offset;
+  }
+  return {true, sum / static_cast<double>(ls.size())};
+}
+
+}  // namespace
+
+CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng, std::vector<TraceRow>* trace,
+                                     int command_index, std::uint64_t step_budget) const {
+  check(cmd);
+  const auto& entry = *catalog_.find(cmd.primitive);
+  const auto& prim = *entry.impl;
+  std::vector<const world::Landmark*> ls;
+  for (const auto& id : cmd.landmarks) ls.push_back(world_.env().find_landmark(id));
+
+  const auto& P = profile_;
+  const double dt = P.control_period;
+  const int nsub = std::max(1, P.substeps);
+  const double h = dt / nsub;
+  const auto& walls = world_.walls();
+
+  CommandResult res;
+  control::Tracker tracker;
+  primitives::Memory mem;
+  // The operator points at the target in the image: a rough bearing to start from.
+  {
+    const world::Vec2 tp = target_point(ls, s.time);
+    tracker.cue(wrap_pi(std::atan2(tp.y() - s.y, tp.x() - s.x) - s.heading), P.tracking_range);
+  }
+  double prev_heading = s.heading;
+  double travelled = 0, t_cmd = 0;
+  bool braking = false, seen_once = false;
+  int prefer_side = 0;
+  double anchor_x = s.x, anchor_y = s.y, anchor_t = 0;
+  sensors::SonarScan scan;
+  constexpr double kClearCap = 0.5;  // m: clearance is measured exactly below this gap
+  constexpr double kStuckTime = 8.0; // s without moving 0.25 m
+  const double acquire_grace = 2.0;  // s the head may take to find a cued target
+
+  auto finish = [&](Outcome o, std::string detail) {
+    res.outcome = o;
+    res.detail = std::move(detail);
+    res.duration = t_cmd;
+    res.path_length = travelled;
+    return res;
+  };
+
+  for (;;) {
+    if (res.steps >= step_budget) return finish(Outcome::timeout, "step budget exhausted");
+    if (t_cmd >= entry.params.timeout)
+      return finish(Outcome::timeout, fmt::format("{} did not finish within {:.0f} s", cmd.primitive, entry.params.timeout));
+
+    // --- sense
+    const CameraSet cams = camera_poses(P, s);
+    const auto obs_l = look(*this, ls, cams.left, s.time, rng);
+    const auto obs_r = look(*this, ls, cams.right, s.time, rng);
+    ring_.scan(walls, s.x, s.y, s.heading, scan);
+    if (rng) ring_.add_noise(scan, *rng);
+
+    // --- track
+    const control::HeadAngles now{s.cam_left.angle, s.cam_right.angle, s.head.angle};
+    const auto tr = tracker.update(P, now, obs_l, obs_r, wrap_pi(s.heading - prev_heading), dt);
+    prev_heading = s.heading;
+    seen_once = seen_once || obs_l.seen || obs_r.seen;
+    if (tr.estimate.unseen_for > P.lost_timeout + (seen_once ? 0.0 : acquire_grace))
+      return finish(Outcome::target_lost, fmt::format("lost sight of {} for {:.1f} s", to_string(cmd), tr.estimate.unseen_for));
+
+    // --- decide
+    const primitives::Percept percept{tr.estimate, travelled, t_cmd, s.speed};
+    const auto g = prim.guide(entry.params, percept, mem);
+    braking = braking || g.done;
+    double steer = 0, v_des = 0;
+    if (braking) {
+      steer = 0;
+      v_des = 0;
+    } else if (g.turn_in_place) {
+      steer = g.goal_bearing;
+    } else {
+      control::MediatorInput mi;
+      mi.goal_bearing = g.goal_bearing;
+      mi.target_range = g.target_range;
+      mi.stop_range = g.stop_range;
+      mi.speed_cap = g.speed_cap;
+      mi.prefer_side = prefer_side;
+      mi.speed = s.speed;
+      const auto mo = control::mediate(P, ring_, scan, mi);
+      steer = mo.steer;
+      v_des = mo.speed;
+      if (mo.step != 0) prefer_side = mo.step > 0 ? 1 : -1;
+      else prefer_side = 0;
+    }
+    if (trace) {
+      const world::Vec2 tp = target_point(ls, s.time);
+      trace->push_back({s.time, s.x, s.y, s.heading, s.head.angle, s.cam_left.angle, s.cam_right.angle, s.speed,
+                        command_index, obs_l.seen && obs_r.seen, tp.x(), tp.y(), tr.estimate.bearing,
+                        tr.estimate.range, steer, scan.nearest()});
+    }
+    if (braking && std::abs(s.speed) < 1e-3) {
+      s.speed = 0;
+      return finish(Outcome::reached, "");
+    }
+
+    // --- act: joints and base over one control period
+    const double heading_des = s.heading + steer;
+    const double x0 = s.x, y0 = s.y, th0 = s.heading;
+    double sub_x[64], sub_y[64];
+    const int ns = std::min(nsub, 63);
+    sub_x[0] = s.x;
+    sub_y[0] = s.y;
+    for (int k = 0; k < ns; ++k) {
+      robot::step_joint(s.cam_left, P.camera_left, P.joint_model, tr.desired.cam_left, h);
+      robot::step_joint(s.cam_right, P.camera_right, P.joint_model, tr.desired.cam_right, h);
+      robot::step_joint(s.head, P.head_pan, P.joint_model, tr.desired.head, h);
+      robot::JointState base{s.heading, s.heading_rate};
+      const double th_before = s.heading;
+      robot::step_joint(base, P.base, P.joint_model, heading_des, h);
+      s.heading = base.angle;
+      s.heading_rate = base.velocity;
+      const double dv = std::clamp(v_des - s.speed, -P.max_accel * h, P.max_accel * h);
+      const double v_mid = s.speed + 0.5 * dv;
+      s.speed += dv;
+      const double th_mid = 0.5 * (th_before + s.heading);
+      s.x += v_mid * std::cos(th_mid) * h;
+      s.y += v_mid * std::sin(th_mid) * h;
+      travelled += std::abs(v_mid) * h;
+      sub_x[k + 1] = s.x;
+      sub_y[k + 1] = s.y;
+    }
+    s.time += dt;
+    t_cmd += dt;
+    ++res.steps;
+
+    // --- collision on the swept disc: one query on the chord, refined per sub-step when close.
+    const double chord = std::hypot(s.x - x0, s.y - y0);
+    const double sag = 0.5 * chord * std::min(1.0, std::abs(s.heading - th0));  // bound on arc-chord distance
+    const double cap = P.radius + sag + kClearCap;
+    const double c_chord = walls.capsule_clearance(x0, y0, s.x, s.y, cap);
+    double gap;
+    if (c_chord < P.radius + sag + 1e-12) {
+      double m = cap;
+      for (int k = 0; k < ns; ++k)
+        m = std::min(m, walls.capsule_clearance(sub_x[k], sub_y[k], sub_x[k + 1], sub_y[k + 1], P.radius + kClearCap));
+      gap = m - P.radius;
+      if (gap <= 0) {
+        res.min_clearance = std::min(res.min_clearance, 0.0);
+        return finish(Outcome::collision, fmt::format("collided at ({:.2f}, {:.2f}) during {}", s.x, s.y, to_string(cmd)));
+      }
+    } else if (c_chord < cap) {
+      gap = c_chord - sag - P.radius;
+    } else {
+      gap = walls.nearest_distance(s.x, s.y) - P.radius;
+    }
+    res.min_clearance = std::min(res.min_clearance, gap);
+
+    // --- progress
+    if (std::hypot(s.x - anchor_x, s.y - anchor_y) > 0.25) {
+      anchor_x = s.x;
+      anchor_y = s.y;
+      anchor_t = t_cmd;
+    } else if (!g.turn_in_place && !braking && t_cmd - anchor_t > kStuckTime) {
+      return finish(Outcome::stuck, fmt::format("no progress for {:.0f} s at ({:.2f}, {:.2f}) during {}", kStuckTime,
+                                                s.x, s.y, to_string(cmd)));
+    }
+  }
+}
+
+EpisodeResult Simulator::run(RobotState s, const std::vector<Command>& commands, const Options& opt,
+                             const world::Goal* goal) const {
+  EpisodeResult r;
+  Rng rng(opt.seed);
+  Rng* noise = opt.noise ? &rng : nullptr;
+  const double t0 = s.time;
+  for (size_t i = 0; i < commands.size(); ++i) {
+    r.command_starts.emplace_back(s.x, s.y);
+    const std::uint64_t left = opt.max_steps > r.steps ? opt.max_steps - r.steps : 0;
+    const auto c = run_command(s, commands[i], noise, opt.trace ? &r.trace : nullptr, static_cast<int>(i), left);
+    r.steps += c.steps;
+    r.path_length_m += c.path_length;
+    r.min_clearance_m = std::min(r.min_clearance_m, c.min_clearance);
+    if (c.outcome != Outcome::reached) {
+      r.outcome = c.outcome;
+      r.detail = fmt::format("command {} ({}): {}", i + 1, to_string(commands[i]), c.detail);
+      r.final_state = s;
+      r.sim_time_s = s.time - t0;
+      return r;
+    }
+    ++r.commands_completed;
+    if (s.time - t0 > opt.max_time) {
+      r.outcome = Outcome::timeout;
+      r.detail = fmt::format("episode exceeded {:.0f} s", opt.max_time);
+      r.final_state = s;
+      r.sim_time_s = s.time - t0;
+      return r;
+    }
+  }
+  r.final_state = s;
+  r.sim_time_s = s.time - t0;
+  if (goal) {
+    const double d = std::hypot(s.x - goal->at.x(), s.y - goal->at.y());
+    if (d > goal->radius) {
+      r.outcome = Outcome::missed_goal;
+      r.detail = fmt::format("stopped {:.2f} m from goal '{}' (radius {:.2f} m)", d, goal->id, goal->radius);
+      return r;
+    }
+  }
+  r.outcome = Outcome::reached;
+  return r;
+}
+
+}  // namespace deixis::sim
