@@ -57,12 +57,12 @@ struct Edge {
 Vec2 left_normal(Vec2 d) { return {-d.y(), d.x()}; }
 double cross2(Vec2 a, Vec2 b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Unit direction u from a corner's centre: inside its wedge? Sets rel.
-bool in_wedge(const Corner& k, Vec2 u, double& rel) {
-  // span < pi, so the wedge is the intersection of two half-planes.
-  if (cross2(k.n_lo, u) < -kAngleTol || cross2(u, k.n_hi) < -kAngleTol) return false;
-  rel = std::clamp(std::atan2(cross2(k.n_lo, u), k.n_lo.dot(u)), 0.0, k.span);
-  return true;
+// Unit direction u from a corner's centre: inside its wedge? (span < pi, so
+// the wedge is the intersection of two half-planes.)
+bool in_wedge(const Corner& k, Vec2 u) { return cross2(k.n_lo, u) >= -kAngleTol && cross2(u, k.n_hi) >= -kAngleTol; }
+// Its angle along the wedge from n_lo (rad, in [0, span]).
+double wedge_rel(const Corner& k, Vec2 u) {
+  return std::clamp(std::atan2(cross2(k.n_lo, u), k.n_lo.dot(u)), 0.0, k.span);
 }
 
 Ring cleaned(const Ring& in, bool ccw) {
@@ -151,25 +151,27 @@ struct FreeSpace::Impl {
     return true;
   }
 
-  // Tangent points from p to corner k's circle that lie in its wedge (0-2).
+  // Tangent points from p to corner k's circle that lie in its wedge (0-2);
+  // their `rel` is left for the caller (wedge_rel) once a leg proves clear.
   int point_tangents(Vec2 p, int k, Node out[2]) const {
     const Corner& c = corners[k];
     const Vec2 v = p - c.c;
+    // Both tangent points face p: a wedge looking away has none.
+    const double slack = kAngleTol * (std::abs(v.x()) + std::abs(v.y()));
+    if (c.n_lo.dot(v) < -slack && c.n_hi.dot(v) < -slack) return 0;
     const double d = v.norm();
     int m = 0;
     if (d <= r * (1 + 1e-12)) {  // p on the circle (it has room, so not inside)
       if (d == 0) return 0;
       const Vec2 u = v / d;
-      double rel;
-      if (in_wedge(c, u, rel)) out[m++] = {c.c + r * u, k, rel};
+      if (in_wedge(c, u)) out[m++] = {c.c + r * u, k, 0};
       return m;
     }
     const Vec2 w = v / d;
     const double cs = r / d, sn = std::sqrt(std::max(0.0, 1 - cs * cs));
     for (double s : {1.0, -1.0}) {
       const Vec2 u(w.x() * cs - s * w.y() * sn, s * w.x() * sn + w.y() * cs);
-      double rel;
-      if (in_wedge(c, u, rel)) out[m++] = {c.c + r * u, k, rel};
+      if (in_wedge(c, u)) out[m++] = {c.c + r * u, k, 0};
     }
     return m;
   }
@@ -263,6 +265,11 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
     for (int j = i + 1; j < nc; ++j) {
       const Corner& kj = fs.corners[j];
       const Vec2 D = kj.c - ki.c;
+      // Every tangent leaves i on the side facing j (and j on the side facing
+      // i): skip pairs whose wedges both look away (no square root needed).
+      const double slack = kAngleTol * (std::abs(D.x()) + std::abs(D.y()));
+      if (ki.n_lo.dot(D) < -slack && ki.n_hi.dot(D) < -slack) continue;
+      if (kj.n_lo.dot(D) > slack && kj.n_hi.dot(D) > slack) continue;
       const double d = D.norm();
       if (!(d > 1e-12)) continue;
       const Vec2 u = D / d, n = left_normal(u);
@@ -278,13 +285,12 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
         }
       }
       for (int t = 0; t < m; ++t) {
-        double ri, rj;
-        if (!in_wedge(ki, dir_i[t], ri) || !in_wedge(kj, dir_j[t], rj)) continue;
+        if (!in_wedge(ki, dir_i[t]) || !in_wedge(kj, dir_j[t])) continue;
         const Vec2 pi = ki.c + r * dir_i[t], pj = kj.c + r * dir_j[t];
         if (!fs.leg_clear(pi, pj)) continue;
         const auto a = static_cast<std::uint32_t>(fs.nodes.size());
-        fs.nodes.push_back({pi, i, ri});
-        fs.nodes.push_back({pj, j, rj});
+        fs.nodes.push_back({pi, i, wedge_rel(ki, dir_i[t])});
+        fs.nodes.push_back({pj, j, wedge_rel(kj, dir_j[t])});
         legs.emplace_back(a, a + 1);
       }
     }
@@ -332,15 +338,14 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
 
 namespace {
 
-// A query: the base graph plus the query points (start first, then goals)
-// and their tangent points, then one Dijkstra (A* for a single goal).
-std::vector<ReferencePath> solve(const FreeSpace::Impl& fs, Vec2 from, const std::vector<Vec2>& goals) {
-  std::vector<ReferencePath> out(goals.size());
-  if (!fs.has_room(from)) {
-    for (auto& p : out) p.status = PathStatus::start_blocked;
-    return out;
-  }
+// A query: the base graph plus the query points (starts, then goals) with
+// their tangent points, each attached once; then one Dijkstra per start (A*
+// for a lone pair). Query points are sinks: a path never runs through another.
+std::vector<std::vector<ReferencePath>> solve(const FreeSpace::Impl& fs, const std::vector<Vec2>& starts,
+                                              const std::vector<Vec2>& goals) {
+  std::vector<std::vector<ReferencePath>> out(starts.size(), std::vector<ReferencePath>(goals.size()));
   const auto nb = static_cast<std::uint32_t>(fs.nodes.size());
+  constexpr std::uint32_t kNone = UINT32_MAX;
   std::vector<Node> extra;  // ids nb + i
   std::vector<std::pair<std::uint32_t, std::uint32_t>> legs, arcs;
   auto add = [&](const Node& n) {
@@ -349,36 +354,43 @@ std::vector<ReferencePath> solve(const FreeSpace::Impl& fs, Vec2 from, const std
   };
   auto node = [&](std::uint32_t v) -> const Node& { return v < nb ? fs.nodes[v] : extra[v - nb]; };
 
-  const std::uint32_t src = add({from, -1, 0});
-  std::vector<std::uint32_t> goal_node(goals.size(), UINT32_MAX);
-  std::vector<char> is_goal;
   std::vector<std::vector<std::uint32_t>> on_corner(fs.corners.size());  // query tangent nodes
-  auto attach = [&](std::uint32_t q) {
-    const Vec2 p = extra[q - nb].p;
+  auto attach = [&](Vec2 p) {
+    const std::uint32_t q = add({p, -1, 0});
     for (int k = 0; k < static_cast<int>(fs.corners.size()); ++k) {
       Node t[2];
       const int m = fs.point_tangents(p, k, t);
       for (int i = 0; i < m; ++i) {
         if (!fs.leg_clear(p, t[i].p)) continue;
+        t[i].rel = wedge_rel(fs.corners[k], (t[i].p - fs.corners[k].c) / fs.r);
         const std::uint32_t v = add(t[i]);
         legs.emplace_back(q, v);
         on_corner[k].push_back(v);
       }
     }
+    return q;
   };
-  attach(src);
-  size_t live_goals = 0;
-  for (size_t g = 0; g < goals.size(); ++g) {
-    if (!fs.has_room(goals[g])) {
-      out[g].status = PathStatus::goal_blocked;
-      continue;
+  std::vector<std::uint32_t> start_node(starts.size(), kNone), goal_node(goals.size(), kNone);
+  for (size_t s = 0; s < starts.size(); ++s) {
+    if (fs.has_room(starts[s])) {
+      start_node[s] = attach(starts[s]);
+    } else {
+      for (auto& p : out[s]) p.status = PathStatus::start_blocked;
     }
-    goal_node[g] = add({goals[g], -1, 0});
-    ++live_goals;
-    if (fs.leg_clear(from, goals[g])) legs.emplace_back(src, goal_node[g]);
-    attach(goal_node[g]);
   }
-  if (live_goals == 0) return out;
+  for (size_t g = 0; g < goals.size(); ++g) {
+    if (fs.has_room(goals[g])) {
+      goal_node[g] = attach(goals[g]);
+    } else {
+      for (size_t s = 0; s < starts.size(); ++s)
+        if (start_node[s] != kNone) out[s][g].status = PathStatus::goal_blocked;
+    }
+  }
+  // Straight start-goal legs (the tangent graph holds only corner-to-corner ones).
+  for (size_t s = 0; s < starts.size(); ++s)
+    for (size_t g = 0; g < goals.size(); ++g)
+      if (start_node[s] != kNone && goal_node[g] != kNone && fs.leg_clear(starts[s], goals[g]))
+        legs.emplace_back(start_node[s], goal_node[g]);
 
   // Arcs from each query tangent point to its neighbours along the circle.
   for (size_t k = 0; k < on_corner.size(); ++k) {
@@ -395,7 +407,7 @@ std::vector<ReferencePath> solve(const FreeSpace::Impl& fs, Vec2 from, const std
     }
   }
 
-  // Extra adjacency (query edges), CSR over all node ids.
+  // Query edges as a CSR over all node ids.
   const auto total = static_cast<std::uint32_t>(nb + extra.size());
   std::vector<std::uint32_t> xs(total + 1, 0);
   for (const auto& [a, b] : legs) ++xs[a + 1], ++xs[b + 1];
@@ -411,89 +423,107 @@ std::vector<ReferencePath> solve(const FreeSpace::Impl& fs, Vec2 from, const std
     for (const auto& [a, b] : legs) link(a, b, (node(a).p - node(b).p).norm());
     for (const auto& [a, b] : arcs) link(a, b, fs.r * std::abs(node(a).rel - node(b).rel));
   }
-  is_goal.assign(total, 0);
-  for (auto g : goal_node)
-    if (g != UINT32_MAX) is_goal[g] = 1;
+  std::vector<char> is_query(total, 0);  // 1 start, 2 goal
+  for (auto v : start_node)
+    if (v != kNone) is_query[v] = 1;
+  for (auto v : goal_node)
+    if (v != kNone) is_query[v] = 2;
+  size_t live_goals = 0;
+  for (auto v : goal_node) live_goals += v != kNone;
 
-  // Dijkstra; A* towards a lone goal (the straight distance is a consistent
-  // heuristic: every edge is at least as long as its chord).
-  const bool astar = live_goals == 1 && goals.size() == 1;
-  const Vec2 target = astar ? goals[0] : Vec2(0, 0);
-  auto h = [&](std::uint32_t v) { return astar ? (node(v).p - target).norm() : 0.0; };
   std::vector<double> dist(total, kInf);
-  std::vector<std::uint32_t> pred(total, UINT32_MAX);
+  std::vector<std::uint32_t> pred(total, kNone);
   std::vector<char> done(total, 0);
+  std::vector<std::uint32_t> touched;
   using Item = std::pair<double, std::uint32_t>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> pq;
-  dist[src] = 0;
-  pq.push({h(src), src});
-  size_t settled_goals = 0;
-  while (!pq.empty() && settled_goals < live_goals) {
-    const std::uint32_t u = pq.top().second;
-    pq.pop();
-    if (done[u]) continue;
-    done[u] = 1;
-    if (is_goal[u]) {
-      ++settled_goals;
-      continue;  // goals are sinks: a path never runs through another goal
-    }
-    auto relax = [&](const Edge& e) {
-      const double nd = dist[u] + e.w;
-      if (nd < dist[e.to]) {
-        dist[e.to] = nd;
-        pred[e.to] = u;
-        pq.push({nd + h(e.to), e.to});
+  for (size_t s = 0; s < starts.size(); ++s) {
+    const std::uint32_t src = start_node[s];
+    if (src == kNone || live_goals == 0) continue;
+    // A* towards a lone goal: the straight distance is a consistent heuristic
+    // (every edge is at least as long as its chord).
+    const bool astar = live_goals == 1 && goals.size() == 1;
+    const Vec2 target = goals[0];
+    auto h = [&](std::uint32_t v) { return astar ? (node(v).p - target).norm() : 0.0; };
+    for (auto v : touched) dist[v] = kInf, pred[v] = kNone, done[v] = 0;
+    touched.clear();
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> pq;
+    dist[src] = 0;
+    touched.push_back(src);
+    pq.push({h(src), src});
+    size_t settled_goals = 0;
+    while (!pq.empty() && settled_goals < live_goals) {
+      const std::uint32_t u = pq.top().second;
+      pq.pop();
+      if (done[u]) continue;
+      done[u] = 1;
+      if (is_query[u] && u != src) {
+        settled_goals += is_query[u] == 2;
+        continue;
       }
-    };
-    if (u < nb)
-      for (std::uint32_t i = fs.adj_start[u]; i < fs.adj_start[u + 1]; ++i) relax(fs.adj[i]);
-    for (std::uint32_t i = xs[u]; i < xs[u + 1]; ++i) relax(xadj[i]);
-  }
+      auto relax = [&](const Edge& e) {
+        const double nd = dist[u] + e.w;
+        if (nd < dist[e.to]) {
+          if (dist[e.to] == kInf) touched.push_back(e.to);
+          dist[e.to] = nd;
+          pred[e.to] = u;
+          pq.push({nd + h(e.to), e.to});
+        }
+      };
+      if (u < nb)
+        for (std::uint32_t i = fs.adj_start[u]; i < fs.adj_start[u + 1]; ++i) relax(fs.adj[i]);
+      for (std::uint32_t i = xs[u]; i < xs[u + 1]; ++i) relax(xadj[i]);
+    }
 
-  for (size_t g = 0; g < goals.size(); ++g) {
-    const std::uint32_t t = goal_node[g];
-    if (t == UINT32_MAX) continue;
-    ReferencePath& rp = out[g];
-    if (!(dist[t] < kInf)) {
-      rp.status = PathStatus::disconnected;
-      continue;
+    for (size_t g = 0; g < goals.size(); ++g) {
+      const std::uint32_t t = goal_node[g];
+      if (t == kNone) continue;
+      ReferencePath& rp = out[s][g];
+      if (!(dist[t] < kInf)) {
+        rp.status = PathStatus::disconnected;
+        continue;
+      }
+      rp.reachable = true;
+      rp.status = PathStatus::reachable;
+      rp.length_m = dist[t];
+      std::vector<std::uint32_t> chain;
+      for (std::uint32_t v = t; v != kNone; v = pred[v]) chain.push_back(v);
+      std::reverse(chain.begin(), chain.end());
+      rp.points.push_back(node(chain[0]).p);
+      for (size_t i = 1; i < chain.size(); ++i) {
+        const Node& a = node(chain[i - 1]);
+        const Node& b = node(chain[i]);
+        if (a.corner >= 0 && a.corner == b.corner) fs.arc_vertices(fs.corners[a.corner], a.rel, b.rel, rp.points);
+        if (b.p != rp.points.back()) rp.points.push_back(b.p);
+      }
+      if (rp.points.size() == 1) rp.points.push_back(rp.points[0]);  // from == to
     }
-    rp.reachable = true;
-    rp.status = PathStatus::reachable;
-    rp.length_m = dist[t];
-    std::vector<std::uint32_t> chain;
-    for (std::uint32_t v = t; v != UINT32_MAX; v = pred[v]) chain.push_back(v);
-    std::reverse(chain.begin(), chain.end());
-    rp.points.push_back(node(chain[0]).p);
-    for (size_t i = 1; i < chain.size(); ++i) {
-      const Node& a = node(chain[i - 1]);
-      const Node& b = node(chain[i]);
-      if (a.corner >= 0 && a.corner == b.corner) fs.arc_vertices(fs.corners[a.corner], a.rel, b.rel, rp.points);
-      if (b.p != rp.points.back()) rp.points.push_back(b.p);
-    }
-    if (rp.points.size() == 1) rp.points.push_back(rp.points[0]);  // from == to
   }
+  return out;
+}
+
+std::vector<std::vector<ReferencePath>> blocked(size_t ns, size_t ng) {
+  std::vector<std::vector<ReferencePath>> out(ns, std::vector<ReferencePath>(ng));
+  for (auto& row : out)
+    for (auto& p : row) p.status = PathStatus::start_blocked;
   return out;
 }
 
 }  // namespace
 
 ReferencePath shortest_path(const FreeSpace& fs, Vec2 from, Vec2 to) {
-  if (!fs.impl()) {
-    ReferencePath p;
-    p.status = PathStatus::start_blocked;
-    return p;
-  }
-  return solve(*fs.impl(), from, {to})[0];
+  if (!fs.impl()) return blocked(1, 1)[0][0];
+  return solve(*fs.impl(), {from}, {to})[0][0];
 }
 
 std::vector<ReferencePath> shortest_paths(const FreeSpace& fs, Vec2 from, const std::vector<Vec2>& goals) {
-  if (!fs.impl()) {
-    std::vector<ReferencePath> out(goals.size());
-    for (auto& p : out) p.status = PathStatus::start_blocked;
-    return out;
-  }
-  return solve(*fs.impl(), from, goals);
+  if (!fs.impl()) return blocked(1, goals.size())[0];
+  return solve(*fs.impl(), {from}, goals)[0];
+}
+
+std::vector<std::vector<ReferencePath>> path_matrix(const FreeSpace& fs, const std::vector<Vec2>& starts,
+                                                    const std::vector<Vec2>& goals) {
+  if (!fs.impl()) return blocked(starts.size(), goals.size());
+  return solve(*fs.impl(), starts, goals);
 }
 
 }  // namespace deixis::geo

@@ -86,4 +86,10 @@ ReferencePath shortest_path(const FreeSpace& fs, Vec2 from, Vec2 to);
 // Cheaper than goals.size() calls of shortest_path.
 std::vector<ReferencePath> shortest_paths(const FreeSpace& fs, Vec2 from, const std::vector<Vec2>& goals);
 
+// Every start to every goal: result[s][g]. Each end's tangents are computed
+// once, then one Dijkstra per start: the cheapest way to fill an environment's
+// start x goal table.
+std::vector<std::vector<ReferencePath>> path_matrix(const FreeSpace& fs, const std::vector<Vec2>& starts,
+                                                    const std::vector<Vec2>& goals);
+
 }  // namespace deixis::geo

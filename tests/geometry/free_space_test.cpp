@@ -451,6 +451,41 @@ TEST(FreeSpace, ConcurrentQueriesAgree) {
   }
 }
 
+TEST(FreeSpace, PathMatrixMatchesSingleQueries) {
+  Rng rng{99};
+  const Ring room = rect(0, 0, 12, 9);
+  const auto obs = random_obstacles(rng, 12, 9, 10);
+  const FreeSpace fs = build_free_space(room, obs, 0.35);
+  std::vector<Vec2> starts, goals;
+  while (starts.size() < 5) {
+    const Vec2 p(rng.uniform(0, 12), rng.uniform(0, 9));
+    if (fs.has_room(p)) starts.push_back(p);
+  }
+  while (goals.size() < 6) {
+    const Vec2 p(rng.uniform(0, 12), rng.uniform(0, 9));
+    if (fs.has_room(p)) goals.push_back(p);
+  }
+  starts.push_back({0.1, 0.1});  // no room
+  goals.push_back({0.1, 0.1});
+  goals.push_back(starts[0]);    // a goal at a start
+  const auto m = path_matrix(fs, starts, goals);
+  ASSERT_EQ(m.size(), starts.size());
+  for (size_t s = 0; s < starts.size(); ++s) {
+    ASSERT_EQ(m[s].size(), goals.size());
+    for (size_t g = 0; g < goals.size(); ++g) {
+      const ReferencePath one = shortest_path(fs, starts[s], goals[g]);
+      EXPECT_EQ(m[s][g].status, one.status) << s << " " << g;
+      if (one.reachable) {
+        EXPECT_NEAR(m[s][g].length_m, one.length_m, 1e-9) << s << " " << g;
+        expect_clear(m[s][g], room, obs, 0.35, starts[s], goals[g]);
+      }
+    }
+  }
+  EXPECT_EQ(m.back()[0].status, PathStatus::start_blocked);
+  EXPECT_EQ(m[0][goals.size() - 2].status, PathStatus::goal_blocked);
+  EXPECT_EQ(m[0].back().length_m, 0.0);
+}
+
 TEST(Spl, AndersonFormula) {
   EXPECT_DOUBLE_EQ(spl(true, 12.5, 12.5), 1.0);  // the path equals the reference
   EXPECT_DOUBLE_EQ(spl(false, 12.5, 12.5), 0.0);
