@@ -1,6 +1,7 @@
 // deixis episode: one episode from a start through given commands (or a plan).
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@
 #include "common/angles.hpp"
 #include "common/csv.hpp"
 #include "experiment/overrides.hpp"
+#include "geometry/free_space.hpp"
+#include "geometry/spl.hpp"
+#include "plan/planner.hpp"
 #include "load/environment_file.hpp"
 #include "load/primitives_file.hpp"
 #include "load/robot_file.hpp"
@@ -23,11 +27,28 @@ namespace deixis::app {
 namespace {
 
 struct EpisodeArgs {
-  std::string env, start, goal, commands, robot = "crisman1993", catalog_dir = "catalog", trace, svg, noise = "on";
+  std::string env, start, goal, commands, set, robot = "crisman1993", catalog_dir = "catalog", trace, svg, noise = "on";
   std::vector<std::string> params;
   std::uint64_t seed = 1;
+  int max_commands = 6, max_expansions = 400;
   bool json = false;
 };
+
+std::vector<geo::Ring> obstacle_rings(const world::Environment& env) {
+  std::vector<geo::Ring> rings;
+  for (const auto& o : env.obstacles) rings.push_back(o.polygon);
+  return rings;
+}
+
+nlohmann::json commands_json(const std::vector<sim::Command>& cmds) {
+  auto cl = nlohmann::json::array();
+  for (const auto& c : cmds) {
+    nlohmann::json o{{"primitive", c.primitive}, {"landmark", c.landmarks.front()}};
+    if (c.landmarks.size() > 1) o["landmarks"] = c.landmarks;
+    cl.push_back(o);
+  }
+  return cl;
+}
 
 std::string trace_csv(const std::vector<sim::TraceRow>& rows) {
   std::string out = "t,x,y,heading_deg,head_pan_deg,cam_left_deg,cam_right_deg,speed,command_index,target_seen,"
@@ -55,18 +76,34 @@ int run_episode(const EpisodeArgs& a) {
     goal = env.find_goal(a.goal);
     if (!goal) throw std::invalid_argument(fmt::format("{}: no goal named '{}'", a.env, a.goal));
   }
-  std::string err;
-  auto cmds = sim::parse_commands(a.commands, &err);
-  if (!cmds) throw std::invalid_argument(err);
-
   const world::World world(env);
   const sim::Simulator sim(world, robot, catalog);
-  for (const auto& c : *cmds) sim.check(c);
+  std::vector<sim::Command> cmds;
+  std::optional<plan::Plan> planned;
+  if (!a.set.empty()) {
+    const auto* set = catalog.find_set(a.set);
+    if (!set) throw std::invalid_argument(fmt::format("no primitive set named '{}' in {}/primitives.yaml", a.set, a.catalog_dir));
+    if (!goal) throw std::invalid_argument("--set plans to a goal: give --goal");
+    const auto fs = geo::build_free_space(env.boundary, obstacle_rings(env), robot.radius);
+    plan::Bounds b;
+    b.max_commands = a.max_commands;
+    b.max_expansions = a.max_expansions;
+    plan::EdgeCache cache;
+    planned = plan::Planner(sim, fs, b, &cache).plan(*start, *goal, *set);
+    cmds = planned->commands;
+  } else {
+    std::string err;
+    auto parsed = sim::parse_commands(a.commands, &err);
+    if (!parsed) throw std::invalid_argument(err);
+    cmds = *parsed;
+  }
+  for (const auto& c : cmds) sim.check(c);
   sim::Options opt;
   opt.noise = a.noise == "on";
   opt.seed = a.seed;
   opt.trace = !a.trace.empty() || !a.svg.empty();
-  const auto r = sim.run(sim::start_state(*start), *cmds, opt, goal);
+  sim::EpisodeResult r;
+  if (!planned || planned->status == plan::Status::found) r = sim.run(sim::start_state(*start), cmds, opt, goal);
 
   if (!a.trace.empty()) write_file_atomic(a.trace, trace_csv(r.trace));
   if (!a.svg.empty()) {
@@ -83,25 +120,33 @@ int run_episode(const EpisodeArgs& a) {
       }
     path.robot_radius = robot.radius;
     path.markers = r.command_starts;
-    for (const auto& c : *cmds) path.marker_titles.push_back(sim::to_string(c));
+    for (const auto& c : cmds) path.marker_titles.push_back(sim::to_string(c));
     write_file_atomic(a.svg, render::svg_map(env, {}, {path}));
   }
-  const bool success = r.outcome == sim::Outcome::reached;
+  const bool plan_ok = !planned || planned->status == plan::Status::found;
+  const bool success = plan_ok && r.outcome == sim::Outcome::reached;
+  const std::string reason = plan_ok ? std::string(sim::to_string(r.outcome)) : plan::to_string(planned->status);
+  const std::string detail = plan_ok ? r.detail : planned->detail;
   if (a.json) {
     nlohmann::json j;
     j["success"] = success;
-    j["reason"] = std::string(sim::to_string(r.outcome));
-    j["detail"] = r.detail;
+    j["reason"] = reason;
+    j["detail"] = detail;
     j["environment"] = env.name;
     j["start"] = a.start;
     j["goal"] = a.goal;
     j["seed"] = a.seed;
     j["noise"] = opt.noise;
-    auto& cl = j["commands"] = nlohmann::json::array();
-    for (const auto& c : *cmds) {
-      nlohmann::json o{{"primitive", c.primitive}, {"landmark", c.landmarks.front()}};
-      if (c.landmarks.size() > 1) o["landmarks"] = c.landmarks;
-      cl.push_back(o);
+    j["commands"] = commands_json(cmds);
+    if (planned) {
+      j["set"] = a.set;
+      j["plan_found"] = planned->status == plan::Status::found;
+      j["plan_status"] = plan::to_string(planned->status);
+      j["plan_detail"] = planned->detail;
+      j["plan_words"] = plan::plan_in_words(cmds, env);
+      j["reference_length_m"] = planned->reference_length_m;
+      j["spl"] = geo::spl(success, planned->reference_length_m, r.path_length_m);
+      j["plan_expansions"] = planned->expansions;
     }
     j["commands_completed"] = r.commands_completed;
     j["sim_time_s"] = r.sim_time_s;
@@ -111,10 +156,11 @@ int run_episode(const EpisodeArgs& a) {
     j["final_pose"] = {{"x", r.final_state.x}, {"y", r.final_state.y}, {"heading_deg", rad2deg(r.final_state.heading)}};
     std::printf("%s\n", j.dump(2).c_str());
   } else {
+    if (planned) std::printf("plan (%s): %s\n", plan::to_string(planned->status),
+                             planned->commands.empty() ? planned->detail.c_str() : plan::plan_in_words(cmds, env).c_str());
     std::printf("%s: %s%s\n  %d/%zu commands, %.1f s simulated, %.2f m driven, min clearance %.2f m\n",
-                success ? "success" : "failure", std::string(sim::to_string(r.outcome)).c_str(),
-                r.detail.empty() ? "" : (" (" + r.detail + ")").c_str(), r.commands_completed, cmds->size(),
-                r.sim_time_s, r.path_length_m, r.min_clearance_m);
+                success ? "success" : "failure", reason.c_str(), detail.empty() ? "" : (" (" + detail + ")").c_str(),
+                r.commands_completed, cmds.size(), r.sim_time_s, r.path_length_m, r.min_clearance_m);
   }
   return success ? 0 : 1;
 }
@@ -127,7 +173,11 @@ void add_episode(CLI::App& app, int& exit_code) {
   cmd->add_option("--env", a->env, "Environment YAML file")->required();
   cmd->add_option("--start", a->start, "Start id")->required();
   cmd->add_option("--goal", a->goal, "Goal id (decides reached vs missed_goal)");
-  cmd->add_option("--commands", a->commands, "Commands P:L[,P:L...], e.g. approach:tv (go_between:L1+L2)")->required();
+  auto* commands = cmd->add_option("--commands", a->commands, "Commands P:L[,P:L...], e.g. approach:tv (go_between:L1+L2)");
+  auto* set = cmd->add_option("--set", a->set, "Plan with this primitive set, then execute the plan");
+  commands->excludes(set);
+  cmd->add_option("--max-commands", a->max_commands, "Planner bound: longest plan")->capture_default_str();
+  cmd->add_option("--max-expansions", a->max_expansions, "Planner bound: states expanded")->capture_default_str();
   cmd->add_option("--robot", a->robot, "Robot profile name or file")->capture_default_str();
   cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/)")->capture_default_str();
   cmd->add_option("--param", a->params, "Override KEY=VALUE, e.g. robot.joints.head_pan.rate=5 (repeatable)");
@@ -136,7 +186,10 @@ void add_episode(CLI::App& app, int& exit_code) {
   cmd->add_option("--trace", a->trace, "Write the per-step trace CSV here");
   cmd->add_option("--svg", a->svg, "Write the map with the path here");
   cmd->add_flag("--json", a->json, "Print the result as JSON");
-  cmd->callback([a, &exit_code] { exit_code = run_episode(*a); });
+  cmd->callback([a, commands, set, &exit_code] {
+    if (commands->count() + set->count() != 1) throw CLI::ValidationError("give --commands or --set");
+    exit_code = run_episode(*a);
+  });
 }
 
 }  // namespace deixis::app

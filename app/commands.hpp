@@ -8,5 +8,6 @@ namespace deixis::app {
 void add_validate(CLI::App& app, int& exit_code);
 void add_draw(CLI::App& app, int& exit_code);
 void add_episode(CLI::App& app, int& exit_code);
+void add_plan(CLI::App& app, int& exit_code);
 
 }  // namespace deixis::app

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   deixis::app::add_validate(app, exit_code);
   deixis::app::add_draw(app, exit_code);
   deixis::app::add_episode(app, exit_code);
+  deixis::app::add_plan(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,79 @@
+// deixis plan: the operator's plan for one start-goal pair, in words.
+#include <cstdio>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "experiment/overrides.hpp"
+#include "geometry/free_space.hpp"
+#include "load/environment_file.hpp"
+#include "load/primitives_file.hpp"
+#include "load/robot_file.hpp"
+#include "plan/planner.hpp"
+
+namespace deixis::app {
+
+void add_plan(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::string env, start, goal, set = "full", robot = "crisman1993", catalog_dir = "catalog";
+    std::vector<std::string> params;
+    int max_commands = 6, max_expansions = 400;
+    bool json = false;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("plan", "Plan a start-goal pair with a primitive set and print the plan in words");
+  cmd->add_option("--env", a->env, "Environment YAML file")->required();
+  cmd->add_option("--start", a->start, "Start id")->required();
+  cmd->add_option("--goal", a->goal, "Goal id")->required();
+  cmd->add_option("--set", a->set, "Primitive set")->capture_default_str();
+  cmd->add_option("--robot", a->robot, "Robot profile name or file")->capture_default_str();
+  cmd->add_option("--catalog", a->catalog_dir, "Catalog folder")->capture_default_str();
+  cmd->add_option("--param", a->params, "Override KEY=VALUE (repeatable)");
+  cmd->add_option("--max-commands", a->max_commands, "Longest plan")->capture_default_str();
+  cmd->add_option("--max-expansions", a->max_expansions, "States expanded")->capture_default_str();
+  cmd->add_flag("--json", a->json, "Print JSON");
+  cmd->callback([a, &exit_code] {
+    const auto env = load::load_environment(a->env);
+    auto robot = load::load_robot(load::robot_path(a->robot, a->catalog_dir));
+    auto catalog = load::load_primitive_catalog(a->catalog_dir + "/primitives.yaml");
+    for (const auto& p : a->params) {
+      const auto [k, v] = experiment::parse_assignment(p);
+      experiment::apply_override(robot, catalog, k, v);
+    }
+    const auto* start = env.find_start(a->start);
+    const auto* goal = env.find_goal(a->goal);
+    const auto* set = catalog.find_set(a->set);
+    if (!start) throw std::invalid_argument(fmt::format("{}: no start named '{}'", a->env, a->start));
+    if (!goal) throw std::invalid_argument(fmt::format("{}: no goal named '{}'", a->env, a->goal));
+    if (!set) throw std::invalid_argument(fmt::format("no primitive set named '{}'", a->set));
+    const world::World world(env);
+    const sim::Simulator sim(world, robot, catalog);
+    std::vector<geo::Ring> rings;
+    for (const auto& o : env.obstacles) rings.push_back(o.polygon);
+    const auto fs = geo::build_free_space(env.boundary, rings, robot.radius);
+    plan::Bounds b;
+    b.max_commands = a->max_commands;
+    b.max_expansions = a->max_expansions;
+    plan::EdgeCache cache;
+    const auto p = plan::Planner(sim, fs, b, &cache).plan(*start, *goal, *set);
+    if (a->json) {
+      nlohmann::json j{{"status", plan::to_string(p.status)}, {"detail", p.detail},
+                       {"words", plan::plan_in_words(p.commands, env)}, {"reference_length_m", p.reference_length_m},
+                       {"nominal_path_length_m", p.nominal_path_length_m}, {"expansions", p.expansions}};
+      j["commands"] = nlohmann::json::array();
+      for (const auto& c : p.commands) j["commands"].push_back({{"primitive", c.primitive}, {"landmarks", c.landmarks}});
+      std::printf("%s\n", j.dump(2).c_str());
+    } else if (p.status == plan::Status::found) {
+      std::printf("%s\n", plan::plan_in_words(p.commands, env).c_str());
+      std::printf("(%s; nominal path %.2f m, reference %.2f m)\n", p.detail.c_str(), p.nominal_path_length_m,
+                  p.reference_length_m);
+    } else {
+      std::printf("%s: %s\n", plan::to_string(p.status), p.detail.c_str());
+    }
+    exit_code = p.status == plan::Status::found ? 0 : 1;
+  });
+}
+
+}  // namespace deixis::app

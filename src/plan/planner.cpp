@@ -1,0 +1,269 @@
+#include "plan/planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "common/angles.hpp"
+#include "sensors/camera.hpp"
+
+namespace deixis::plan {
+
+const char* to_string(Status s) {
+  switch (s) {
+    case Status::found: return "found";
+    case Status::unreachable: return "unreachable";
+    case Status::no_visible_landmark: return "no_visible_landmark";
+    case Status::no_plan: return "no_plan";
+  }
+  return "unknown";
+}
+
+bool EdgeCache::find(const std::string& key, Edge& out) const {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = map_.find(key);
+  if (it == map_.end()) return false;
+  out = it->second;
+  return true;
+}
+
+void EdgeCache::put(const std::string& key, const Edge& e) {
+  std::lock_guard<std::mutex> lock(mu_);
+  map_.emplace(key, e);
+}
+
+std::size_t EdgeCache::size() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return map_.size();
+}
+
+Planner::Planner(const sim::Simulator& sim, const geo::FreeSpace& fs, Bounds b, EdgeCache* cache)
+    : sim_(sim), fs_(fs), bounds_(b), cache_(cache) {}
+
+namespace {
+
+bool has_moving(const world::Environment& env) {
+  for (const auto& l : env.landmarks)
+    if (l.motion.kind != world::LandmarkMotion::Kind::none) return true;
+  return false;
+}
+
+struct Quant {
+  long long ix, iy, ih, it;
+  bool operator==(const Quant&) const = default;
+};
+struct QuantHash {
+  size_t operator()(const Quant& q) const {
+    std::uint64_t h = 1469598103934665603ULL;
+    for (long long v : {q.ix, q.iy, q.ih, q.it}) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ULL;
+    return static_cast<size_t>(h);
+  }
+};
+
+struct Node {
+  sim::RobotState state;  // snapped
+  int depth = 0;
+  double cost = 0;        // m driven so far
+  int parent = -1;
+  sim::Command via;
+};
+
+}  // namespace
+
+std::vector<std::string> Planner::visible_landmarks(const sim::RobotState& s) const {
+  const auto& env = sim_.world().env();
+  const auto& P = sim_.profile();
+  // Within the reach of the head: the cameras can be turned to it.
+  const double reach = P.head_pan.max + P.camera_left.max + P.camera.fov / 2;
+  std::vector<std::pair<double, std::string>> out;
+  const world::Vec2 from(s.x, s.y);
+  for (const auto& l : env.landmarks) {
+    const world::Vec2 pos = world::landmark_position(l, s.time);
+    const double bearing = wrap_pi(std::atan2(pos.y() - s.y, pos.x() - s.x) - s.heading);
+    if (std::abs(bearing) > reach) continue;
+    if (!sensors::landmark_in_sight(sim_.world(), l, pos, from, P.tracking_range)) continue;
+    out.emplace_back((pos - from).norm(), l.id);
+  }
+  std::sort(out.begin(), out.end());
+  std::vector<std::string> ids;
+  for (auto& [d, id] : out) ids.push_back(std::move(id));
+  return ids;
+}
+
+Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set) const {
+  Plan out;
+  const auto& env = sim_.world().env();
+  const double q = bounds_.quantum_xy, qh = bounds_.quantum_heading;
+  const bool moving = has_moving(env);
+
+  // The reference first: a goal the disc cannot reach is not searched.
+  const auto ref = geo::shortest_path(fs_, start.at, goal.at);
+  if (!ref.reachable) {
+    out.status = Status::unreachable;
+    out.detail = fmt::format("no collision-free path for the robot's {:.2f} m disc ({})", fs_.radius(),
+                             geo::to_string(ref.status));
+    return out;
+  }
+  out.reference_length_m = ref.length_m;
+
+  const sim::RobotState s0 = sim::start_state(start);
+  if (visible_landmarks(s0).empty()) {
+    out.status = Status::no_visible_landmark;
+    out.detail = "no landmark is in sight of the cameras from the start";
+    return out;
+  }
+
+  auto quantize = [&](const sim::RobotState& s) {
+    return Quant{std::llround(s.x / q), std::llround(s.y / q), std::llround(wrap_pi(s.heading) / qh) % std::llround(2 * kPi / qh),
+                 moving ? std::llround(s.time / 0.5) : 0};
+  };
+  auto snap = [&](const sim::RobotState& s) {
+    const Quant k = quantize(s);
+    sim::RobotState r;  // stopped, head and cameras centred: the operator re-points from here
+    r.x = k.ix * q;
+    r.y = k.iy * q;
+    r.heading = wrap_pi(k.ih * qh);
+    r.time = moving ? k.it * 0.5 : 0.0;
+    return r;
+  };
+  auto in_goal = [&](const sim::RobotState& s) {
+    return std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) <= goal.radius;
+  };
+
+  // Candidate commands from a state: each primitive of the set on each visible
+  // landmark (pairs of nearby landmarks for two-landmark primitives), nearest first.
+  auto candidates = [&](const sim::RobotState& s) {
+    const auto vis = visible_landmarks(s);
+    std::vector<sim::Command> cmds;
+    for (const auto& pname : set) {
+      const auto* e = sim_.catalog().find(pname);
+      if (!e) continue;
+      if (e->impl->landmark_count() == 1) {
+        for (const auto& id : vis) cmds.push_back({pname, {id}});
+      } else if (e->impl->landmark_count() == 2) {
+        for (size_t i = 0; i < vis.size(); ++i)
+          for (size_t j = i + 1; j < vis.size(); ++j) {
+            const auto* a = env.find_landmark(vis[i]);
+            const auto* b = env.find_landmark(vis[j]);
+            const double gap = (world::landmark_position(*a, s.time) - world::landmark_position(*b, s.time)).norm();
+            // A pair worth driving between: wider than the robot, narrower than a hall.
+            if (gap > 2 * sim_.profile().radius && gap < 4.0) cmds.push_back({pname, {vis[i], vis[j]}});
+          }
+      }
+    }
+    if (static_cast<int>(cmds.size()) > bounds_.max_candidates) cmds.resize(bounds_.max_candidates);
+    return cmds;
+  };
+
+  auto edge = [&](const sim::RobotState& from, const sim::Command& c, EdgeCache::Edge& e) {
+    const Quant k = quantize(from);
+    const std::string key = fmt::format("{},{},{},{}|{}", k.ix, k.iy, k.ih, k.it, sim::to_string(c));
+    if (cache_ && cache_->find(key, e)) {
+      ++out.cache_hits;
+      return;
+    }
+    ++out.cache_misses;
+    sim::RobotState s = from;
+    const auto r = sim_.run_command(s, c, nullptr, nullptr, 0);
+    e = {r.outcome, s, r.path_length, r.duration, r.min_clearance, r.steps};
+    out.sim_steps += r.steps;
+    if (cache_) cache_->put(key, e);
+  };
+
+  std::vector<Node> nodes;
+  std::unordered_map<Quant, double, QuantHash> best;  // quantized state -> cheapest (at the lowest depth)
+  using Item = std::tuple<int, double, int>;          // depth, cost + heuristic, node index
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  auto h = [&](const sim::RobotState& s) {
+    return std::max(0.0, std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) - goal.radius);
+  };
+  nodes.push_back({s0, 0, 0.0, -1, {}});
+  open.emplace(0, h(s0), 0);
+  int verifications = 0;
+  std::string last_failure;
+
+  while (!open.empty()) {
+    const auto [depth, f, idx] = open.top();
+    open.pop();
+    (void)f;
+    const Node node = nodes[idx];
+    if (node.depth > 0 && in_goal(node.state)) {
+      // Rebuild the command list and confirm it from the true start (the search
+      // ran from snapped states).
+      std::vector<sim::Command> cmds;
+      for (int i = idx; nodes[i].parent >= 0; i = nodes[i].parent) cmds.push_back(nodes[i].via);
+      std::reverse(cmds.begin(), cmds.end());
+      sim::Options opt;
+      opt.noise = false;
+      const auto check = sim_.run(s0, cmds, opt, &goal);
+      out.sim_steps += check.steps;
+      if (check.outcome == sim::Outcome::reached) {
+        out.status = Status::found;
+        out.commands = std::move(cmds);
+        out.nominal_path_length_m = check.path_length_m;
+        out.nominal_time_s = check.sim_time_s;
+        out.detail = fmt::format("{} command{} found after {} expansions", out.commands.size(),
+                                 out.commands.size() == 1 ? "" : "s", out.expansions);
+        return out;
+      }
+      last_failure = fmt::format("{} failed its nominal check: {}", plan_in_words(cmds, env), check.detail);
+      if (++verifications >= 8) break;
+      continue;
+    }
+    if (node.depth >= bounds_.max_commands) continue;
+    if (out.expansions >= static_cast<std::uint64_t>(bounds_.max_expansions)) break;
+    ++out.expansions;
+    const sim::RobotState from = node.depth == 0 ? node.state : snap(node.state);
+    for (const auto& c : candidates(from)) {
+      EdgeCache::Edge e;
+      edge(from, c, e);
+      if (e.outcome != sim::Outcome::reached) continue;
+      const Quant k = quantize(e.end);
+      const double cost = node.cost + e.path_length;
+      auto it = best.find(k);
+      if (it != best.end() && it->second <= cost) continue;
+      best[k] = cost;
+      nodes.push_back({e.end, node.depth + 1, cost, idx, c});
+      open.emplace(node.depth + 1, cost + h(e.end), static_cast<int>(nodes.size()) - 1);
+    }
+  }
+  out.status = Status::no_plan;
+  out.detail = fmt::format("no sequence of at most {} commands from [{}] ends inside the goal ({} states expanded{})",
+                           bounds_.max_commands, [&] {
+                             std::string s;
+                             for (size_t i = 0; i < set.size(); ++i) s += (i ? ", " : "") + set[i];
+                             return s;
+                           }(),
+                           out.expansions, last_failure.empty() ? "" : "; " + last_failure);
+  return out;
+}
+
+std::string plan_in_words(const std::vector<sim::Command>& commands, const world::Environment& env) {
+  auto label = [&](const std::string& id) {
+    const auto* l = env.find_landmark(id);
+    return l && !l->label.empty() ? fmt::format("the {}", l->label) : id;
+  };
+  std::string out;
+  for (size_t i = 0; i < commands.size(); ++i) {
+    const auto& c = commands[i];
+    const std::string& p = c.primitive;
+    std::string phrase;
+    if (p == "approach") phrase = fmt::format("approach {}", label(c.landmarks[0]));
+    else if (p == "pass_left") phrase = fmt::format("pass left of {}", label(c.landmarks[0]));
+    else if (p == "pass_right") phrase = fmt::format("pass right of {}", label(c.landmarks[0]));
+    else if (p == "go_between" && c.landmarks.size() == 2)
+      phrase = fmt::format("go between {} and {}", label(c.landmarks[0]), label(c.landmarks[1]));
+    else if (p == "face") phrase = fmt::format("face {}", label(c.landmarks[0]));
+    else {
+      phrase = p;
+      for (const auto& l : c.landmarks) phrase = fmt::format("{} {}", phrase, label(l));
+    }
+    out = i == 0 ? phrase : fmt::format("{}, then {}", out, phrase);
+  }
+  return out;
+}
+
+}  // namespace deixis::plan

@@ -1,0 +1,78 @@
+#pragma once
+// The results of a sweep as plain rows (what the store keeps and the reports
+// read). Every episode row carries enough to reproduce it alone.
+// Units: m, s; angles never appear here.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace deixis::store {
+
+// Identity of one task: environment x start x goal x primitive set x sweep point.
+struct TaskKey {
+  std::string experiment;     // experiment name
+  std::string environment;    // environment name
+  std::string env_hash;       // hash of the environment file's bytes (hex)
+  std::string start, goal;    // ids
+  std::string primitive_set;  // set name
+  std::string sweep_point;    // canonical JSON object of swept values, "{}" without a sweep
+  bool operator==(const TaskKey&) const = default;
+};
+
+enum class TaskStatus { done, error, crashed };
+
+// Outcome of planning a pair (the operator model).
+struct PlanInfo {
+  std::string status;          // found | unreachable | no_visible_landmark | no_plan | error
+  std::string detail;          // why, in words
+  std::string commands;        // JSON list of {"primitive","landmark"[,"landmarks"]}; "[]" when none
+  std::string words;           // the plan in words ("approach the TV screen, then ...")
+  int n_commands = 0;
+  double reference_length_m = -1;  // geometric shortest path for the robot disc; -1 if unreachable
+  double nominal_path_length_m = 0;
+  std::uint64_t expansions = 0;    // search nodes expanded
+  std::uint64_t sim_steps = 0;     // control steps simulated while planning
+  std::uint64_t cache_hits = 0, cache_misses = 0;
+  double plan_wall_s = 0;          // wall-clock seconds spent planning (not part of results identity)
+};
+
+// One noisy execution of the plan.
+struct EpisodeRow {
+  int repetition = 0;
+  std::uint64_t seed = 0;     // derived from the task identity and repetition
+  bool success = false;
+  std::string outcome;        // reached | missed_goal | collision | target_lost | stuck | timeout |
+                              // unreachable | no_visible_landmark | no_plan | error | crashed
+  std::string detail;         // human-readable reason
+  int commands_issued = 0;    // commands started before the episode ended
+  int commands_completed = 0;
+  double path_length_m = 0;
+  double reference_length_m = -1;
+  double spl = 0;             // success weighted by path length (Anderson et al. 2018)
+  double sim_time_s = 0;
+  double min_clearance_m = 0; // smallest gap between the robot disc and any wall
+  std::uint64_t steps = 0;    // control periods simulated
+  double final_x = 0, final_y = 0;  // m, world frame
+};
+
+// One stored trace sample (a bounded sample of episodes keep traces for the report).
+struct TracePoint {
+  double t, x, y, heading_deg, head_pan_deg, cam_left_deg, cam_right_deg, speed;
+  int command_index;
+};
+
+struct TaskRecord {
+  std::string task_id;        // hex of the stable task hash
+  TaskKey key;
+  TaskStatus status = TaskStatus::done;
+  std::string error;          // message when status != done
+  int attempts = 1;           // runs that started this task (crash detection)
+  PlanInfo plan;
+  std::vector<EpisodeRow> episodes;
+  // Traces of some repetitions: (repetition, samples).
+  std::vector<std::pair<int, std::vector<TracePoint>>> traces;
+  double wall_s = 0;          // wall-clock seconds for the whole task (not part of results identity)
+};
+
+}  // namespace deixis::store
