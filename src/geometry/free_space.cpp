@@ -90,8 +90,7 @@ struct FreeSpace::Impl {
   std::vector<Node> nodes;
   std::vector<std::uint32_t> adj_start;  // CSR over nodes
   std::vector<Edge> adj;
-  std::vector<std::uint32_t> corner_start;  // CSR: each corner's nodes, sorted by rel
-  std::vector<std::uint32_t> corner_nodes;
+  std::vector<std::uint32_t> corner_start;  // corner k's nodes: ids [start[k], start[k+1]), by rel
   std::size_t bitangents = 0;
 
   bool has_room(Vec2 p) const {
@@ -297,24 +296,31 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
   }
   fs.bitangents = legs.size();
 
-  // Each corner's nodes in wedge order; arcs join neighbours.
+  // Renumber the nodes corner by corner in wedge order (a corner's nodes are
+  // then one id range, and arcs join neighbouring ids: better locality for
+  // Dijkstra); arcs join neighbours.
   fs.corner_start.assign(nc + 1, 0);
   for (const auto& nd : fs.nodes) ++fs.corner_start[nd.corner + 1];
   for (int i = 0; i < nc; ++i) fs.corner_start[i + 1] += fs.corner_start[i];
-  fs.corner_nodes.resize(fs.nodes.size());
   {
+    std::vector<std::uint32_t> order(fs.nodes.size());
     std::vector<std::uint32_t> fill(fs.corner_start.begin(), fs.corner_start.end() - 1);
-    for (std::uint32_t v = 0; v < fs.nodes.size(); ++v) fs.corner_nodes[fill[fs.nodes[v].corner]++] = v;
+    for (std::uint32_t v = 0; v < fs.nodes.size(); ++v) order[fill[fs.nodes[v].corner]++] = v;
+    for (int i = 0; i < nc; ++i)
+      std::sort(order.begin() + fs.corner_start[i], order.begin() + fs.corner_start[i + 1],
+                [&](std::uint32_t x, std::uint32_t y) {
+                  return fs.nodes[x].rel < fs.nodes[y].rel || (fs.nodes[x].rel == fs.nodes[y].rel && x < y);
+                });
+    std::vector<std::uint32_t> new_id(order.size());
+    std::vector<Node> sorted(order.size());
+    for (std::uint32_t k = 0; k < order.size(); ++k) new_id[order[k]] = k, sorted[k] = fs.nodes[order[k]];
+    fs.nodes = std::move(sorted);
+    for (auto& [a, b] : legs) a = new_id[a], b = new_id[b];
   }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
-  for (int i = 0; i < nc; ++i) {
-    auto b = fs.corner_nodes.begin() + fs.corner_start[i], e = fs.corner_nodes.begin() + fs.corner_start[i + 1];
-    std::sort(b, e, [&](std::uint32_t x, std::uint32_t y) {
-      return fs.nodes[x].rel < fs.nodes[y].rel || (fs.nodes[x].rel == fs.nodes[y].rel && x < y);
-    });
-    for (auto it = b; it + 1 < e; ++it)
-      if (fs.arc_clear(fs.nodes[*it], fs.nodes[*(it + 1)])) arcs.emplace_back(*it, *(it + 1));
-  }
+  for (int i = 0; i < nc; ++i)
+    for (std::uint32_t v = fs.corner_start[i]; v + 1 < fs.corner_start[i + 1]; ++v)
+      if (fs.arc_clear(fs.nodes[v], fs.nodes[v + 1])) arcs.emplace_back(v, v + 1);
 
   // Undirected CSR adjacency.
   const size_t nn = fs.nodes.size();
@@ -395,9 +401,8 @@ std::vector<std::vector<ReferencePath>> solve(const FreeSpace::Impl& fs, const s
   // Arcs from each query tangent point to its neighbours along the circle.
   for (size_t k = 0; k < on_corner.size(); ++k) {
     if (on_corner[k].empty()) continue;
-    std::vector<std::uint32_t> all(fs.corner_nodes.begin() + fs.corner_start[k],
-                                   fs.corner_nodes.begin() + fs.corner_start[k + 1]);
-    all.insert(all.end(), on_corner[k].begin(), on_corner[k].end());
+    std::vector<std::uint32_t> all(on_corner[k]);
+    for (std::uint32_t v = fs.corner_start[k]; v < fs.corner_start[k + 1]; ++v) all.push_back(v);
     std::sort(all.begin(), all.end(), [&](std::uint32_t x, std::uint32_t y) {
       return node(x).rel < node(y).rel || (node(x).rel == node(y).rel && x < y);
     });

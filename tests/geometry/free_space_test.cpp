@@ -263,26 +263,35 @@ struct Rng {  // splitmix64; uniform doubles from the raw bits
   double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
 };
 
-// Rotated rectangles and triangles that keep apart from each other and the walls.
-std::vector<Ring> random_obstacles(Rng& rng, double w, double h, int n) {
+// Rotated rectangles, triangles and L-shapes (a concave corner) that keep
+// apart from each other, inside [0,w] x [0,h] and out of `keep_out`.
+std::vector<Ring> random_obstacles(Rng& rng, double w, double h, int n, Box keep_out = {0, 0, -1, -1}) {
   std::vector<Ring> out;
   std::vector<Box> boxes;
+  if (keep_out.xmax >= keep_out.xmin) boxes.push_back(keep_out);
+  auto rot = [](Vec2 c, double th, Vec2 q) -> Vec2 {
+    return c + Vec2(q.x() * std::cos(th) - q.y() * std::sin(th), q.x() * std::sin(th) + q.y() * std::cos(th));
+  };
   for (int tries = 0; static_cast<int>(out.size()) < n && tries < 1000; ++tries) {
     const Vec2 c(rng.uniform(1.5, w - 1.5), rng.uniform(1.5, h - 1.5));
     const double th = rng.uniform(0, 2 * kPi);
     Ring ring;
-    if (rng.next() & 1) {
+    const auto shape = rng.next() % 3;
+    if (shape == 0) {
       const double a = rng.uniform(0.2, 1.2), b = rng.uniform(0.2, 1.2);
-      for (Vec2 q : {Vec2(-a, -b), Vec2(a, -b), Vec2(a, b), Vec2(-a, b)})
-        ring.push_back(c + Vec2(q.x() * std::cos(th) - q.y() * std::sin(th), q.x() * std::sin(th) + q.y() * std::cos(th)));
-    } else {
+      for (Vec2 q : {Vec2(-a, -b), Vec2(a, -b), Vec2(a, b), Vec2(-a, b)}) ring.push_back(rot(c, th, q));
+    } else if (shape == 1) {
       for (int k = 0; k < 3; ++k) {
         const double t = th + k * 2 * kPi / 3 + rng.uniform(-0.4, 0.4), rr = rng.uniform(0.3, 1.2);
         ring.push_back(c + rr * Vec2(std::cos(t), std::sin(t)));
       }
+    } else {
+      const double a = rng.uniform(0.6, 1.3), b = rng.uniform(0.6, 1.3), t = rng.uniform(0.2, 0.5);
+      for (Vec2 q : {Vec2(-a, -b), Vec2(a, -b), Vec2(a, -b + t), Vec2(-a + t, -b + t), Vec2(-a + t, b), Vec2(-a, b)})
+        ring.push_back(rot(c, th, q));
     }
     const Box b = bounding_box(ring);
-    bool ok = true;
+    bool ok = b.xmin > 0.05 && b.ymin > 0.05 && b.xmax < w - 0.05 && b.ymax < h - 0.05;
     for (const auto& o : boxes)
       ok = ok && (b.xmin > o.xmax + 0.05 || o.xmin > b.xmax + 0.05 || b.ymin > o.ymax + 0.05 || o.ymin > b.ymax + 0.05);
     if (!ok) continue;
@@ -380,15 +389,16 @@ TEST(FreeSpace, AgreesWithBruteForceOnRandomFields) {
   int compared = 0, detours = 0;
   for (int field = 0; field < 6; ++field) {
     const double w = 12, h = 9;
-    const Ring room = rect(0, 0, w, h);
-    const auto obs = random_obstacles(rng, w, h, 7);
+    // A room with a notch in its top wall: two reflex boundary corners.
+    const Ring room = {{0, 0}, {w, 0}, {w, h}, {0.6 * w, h}, {0.6 * w, 0.7 * h}, {0.45 * w, 0.7 * h}, {0.45 * w, h}, {0, h}};
+    const auto obs = random_obstacles(rng, w, h, 7, {0.45 * w, 0.7 * h, 0.6 * w, h});
     const double r = rng.uniform(0.15, 0.45);
     const FreeSpace fs = build_free_space(room, obs, r);
     const BruteForce bf(room, obs, r);
     std::vector<Vec2> ends;
     while (ends.size() < 8) {
       const Vec2 p(rng.uniform(0, w), rng.uniform(0, h));
-      const bool room_for_disc = bf.walls.naive_nearest_distance(p.x(), p.y()) >= r &&
+      const bool room_for_disc = point_in_ring(room, p.x(), p.y()) && bf.walls.naive_nearest_distance(p.x(), p.y()) >= r &&
                                  [&] {
                                    for (const auto& o : obs)
                                      if (point_in_ring(o, p.x(), p.y())) return false;
