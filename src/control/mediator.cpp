@@ -65,7 +65,7 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
   v = std::min(v, in.speed_cap);
   // The base turns slowly (30 deg/s): hold speed back while the heading is far off.
   v *= std::max(0.0, std::cos(std::min(std::abs(out.steer), kPi / 2)));
-  if (in.stop_range > 0.02) v = std::max(v, std::min(m.min_speed, in.stop_range));
+  if (in.stop_range > 0.02) v = std::max(v, m.min_speed);  // creep the last centimetres
   out.speed = std::max(0.0, v);
   return out;
 }

@@ -25,7 +25,7 @@ Guidance GoBetween::guide(const Params& p, const Percept& in, Memory& mem) const
   if (mem.phase == 1) {
     g.goal_bearing = 0;
     g.stop_range = std::max(0.0, p.overshoot - (in.travelled - mem.mark));
-    g.done = g.stop_range <= 0.0;
+    g.done = g.stop_range <= 0.05;
   }
   return g;
 }
