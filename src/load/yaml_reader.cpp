@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -50,14 +49,14 @@ namespace {
 // Tabs in indentation and runaway nesting are reported before yaml-cpp sees the text.
 bool prescan(Ctx& ctx, const std::string& text) {
   int line = 1, col = 1, depth = 0;
-  bool at_indent = true, in_comment = false;
+  bool at_indent = true, in_prefix = true, in_comment = false;
   char quote = 0;
   for (size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
     if (c == '\n') {
       ++line;
       col = 1;
-      at_indent = true;
+      at_indent = in_prefix = true;
       in_comment = false;
       if (quote == '\'') {}  // multi-line single-quoted scalars continue
       continue;
@@ -66,18 +65,20 @@ bool prescan(Ctx& ctx, const std::string& text) {
       ctx.error({line, col}, "$", "file contains a NUL byte: not a text YAML file");
       return false;
     }
-    if (at_indent) {
-      if (c == '\t') {
-        ctx.error({line, col}, "$", "tab character in indentation: YAML indents with spaces");
+    if (at_indent && c == '\t') {
+      ctx.error({line, col}, "$", "tab character in indentation: YAML indents with spaces");
+      return false;
+    }
+    if (at_indent && c != ' ') at_indent = false;
+    if (in_prefix && c != ' ') {
+      // Block indicators (`- - - x`, `? `) nest like indentation does, on one line.
+      const char next = i + 1 < text.size() ? text[i + 1] : '\n';
+      const bool indicator = (c == '-' || c == '?' || c == ':') && (next == ' ' || next == '\n' || next == '\r');
+      if (col > kMaxIndentColumn) {
+        ctx.error({line, col}, "$", fmt::format("nesting too deep (indented {} columns)", col - 1));
         return false;
       }
-      if (c != ' ') {
-        at_indent = false;
-        if (col > kMaxIndentColumn) {
-          ctx.error({line, col}, "$", fmt::format("nesting too deep (indented {} columns)", col - 1));
-          return false;
-        }
-      }
+      if (!indicator) in_prefix = false;
     }
     if (!in_comment) {
       if (quote) {
@@ -132,25 +133,33 @@ std::optional<YAML::Node> parse_text(Ctx& ctx, const std::string& text) {
 }
 
 std::optional<YAML::Node> parse_file(Ctx& ctx, const std::string& path) {
+  // File-level problems keep the FILE:LINE:COL: $: shape too, so every line parses alike.
+  constexpr Pos kFileStart{1, 1};
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
-    ctx.error(Pos{}, "", "no such file");
+    ctx.error(kFileStart, "$", "no such file");
     return std::nullopt;
   }
   if (std::filesystem::is_directory(path, ec)) {
-    ctx.error(Pos{}, "", "is a directory, not a YAML file");
+    ctx.error(kFileStart, "$", "is a directory, not a YAML file");
     return std::nullopt;
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    ctx.error(Pos{}, "", "cannot open file for reading");
+    ctx.error(kFileStart, "$", "cannot open file for reading");
     return std::nullopt;
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  // Read at most one byte past the limit: /dev/zero or a pipe must not exhaust memory.
+  std::string text;
+  char buf[1 << 16];
+  while (text.size() <= kMaxFileBytes && in.read(buf, sizeof buf).gcount() > 0)
+    text.append(buf, static_cast<size_t>(in.gcount()));
+  if (in.bad()) {
+    ctx.error(kFileStart, "$", "cannot read file");
+    return std::nullopt;
+  }
   if (text.size() > kMaxFileBytes) {
-    ctx.error(Pos{}, "", fmt::format("file is too large ({} bytes; at most {})", text.size(), kMaxFileBytes));
+    ctx.error(kFileStart, "$", fmt::format("file is too large (more than {} bytes)", kMaxFileBytes));
     return std::nullopt;
   }
   return parse_text(ctx, text);
