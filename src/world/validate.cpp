@@ -83,7 +83,13 @@ Diagnostics validate(const Environment& env, const ValidationOptions& opt) {
     const std::string path = fmt::format("$.obstacles[{}].polygon", i);
     obstacle_ok[i] = check_ring(env.obstacles[i].polygon, path, out);
     if (obstacle_ok[i] && boundary_ok && !geo::ring_inside(env.boundary, env.obstacles[i].polygon)) {
-      err(path, fmt::format("obstacle '{}' lies outside or crosses the boundary", env.obstacles[i].id));
+      // Say which: a vertex strictly inside means part of it is in the room.
+      bool part_inside = false;
+      for (const auto& p : env.obstacles[i].polygon)
+        part_inside = part_inside || (geo::point_in_ring(env.boundary, p.x(), p.y()) &&
+                                      geo::distance_to_boundary(env.boundary, p.x(), p.y()) > 1e-9);
+      err(path, fmt::format("obstacle '{}' {} the boundary", env.obstacles[i].id,
+                            part_inside ? "crosses" : "lies outside"));
       obstacle_ok[i] = false;
     }
   }
