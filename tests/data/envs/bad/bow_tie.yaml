@@ -1,0 +1,11 @@
+name: bow_tie
+boundary: [[0, 0], [10, 0], [10, 8], [0, 8]]
+obstacles:
+  - id: tie
+    polygon: [[3, 3], [6, 6], [6, 3], [3, 6]]
+starts:
+  - id: s1
+    at: [1, 1]
+goals:
+  - id: g1
+    at: [9, 7]

@@ -1,0 +1,8 @@
+name: nan_vertex
+boundary: [[0, 0], [10, 0], [10, .NaN], [0, 8]]
+starts:
+  - id: s1
+    at: [1, 1]
+goals:
+  - id: g1
+    at: [9, 7]
