@@ -1,5 +1,7 @@
 // Polygon validity with exact predicates. Callers guarantee finite input: in
 // Release builds CGAL's own precondition checks are compiled out.
+#include <algorithm>
+
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
 
@@ -49,14 +51,25 @@ std::vector<std::pair<int, int>> self_intersections(const Ring& r, int max_pairs
 
 bool ring_inside(const Ring& outer, const Ring& inner) {
   const auto po = to_points(outer);
-  for (const auto& p : inner) {
-    const auto side = CGAL::bounded_side_2(po.begin(), po.end(), cgal::Point(p.x(), p.y()), cgal::Kernel());
-    if (side == CGAL::ON_UNBOUNDED_SIDE) return false;
-  }
+  // Exact predicates on rounded input: a vertex meant to sit on a slanted wall
+  // may land a hair outside it, so "outside" means beyond a tiny tolerance.
+  const Box bb = bounding_box(outer);
+  const double tol = 1e-9 * std::max({1.0, bb.width(), bb.height()});
+  auto outside = [&](double x, double y) {
+    if (CGAL::bounded_side_2(po.begin(), po.end(), cgal::Point(x, y), cgal::Kernel()) != CGAL::ON_UNBOUNDED_SIDE)
+      return false;
+    return distance_to_boundary(outer, x, y) > tol;
+  };
+  for (const auto& p : inner)
+    if (outside(p.x(), p.y())) return false;
   const auto pi = to_points(inner);
   const size_t no = po.size(), ni = pi.size();
+  std::vector<double> cuts;
   for (size_t i = 0; i < ni; ++i) {
     const cgal::Seg a(pi[i], pi[(i + 1) % ni]);
+    cuts.assign({0.0, 1.0});
+    const double dx = a.target().x() - a.source().x(), dy = a.target().y() - a.source().y();
+    const double len2 = dx * dx + dy * dy;
     for (size_t j = 0; j < no; ++j) {
       const cgal::Seg b(po[j], po[(j + 1) % no]);
       if (!CGAL::do_intersect(a, b)) continue;
@@ -68,10 +81,22 @@ bool ring_inside(const Ring& outer, const Ring& inner) {
       if (o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR &&
           o1 != o2 && o3 != o4)
         return false;
+      // Without a proper crossing, every common point inside edge a is an end
+      // of wall b: cut a there.
+      for (const auto& q : {b.source(), b.target()})
+        if (a.has_on(q))
+          cuts.push_back(((q.x() - a.source().x()) * dx + (q.y() - a.source().y()) * dy) / len2);
     }
-    // The edge midpoint must not lie outside (catches an edge leaving through a vertex).
-    const cgal::Point mid = CGAL::midpoint(a.source(), a.target());
-    if (CGAL::bounded_side_2(po.begin(), po.end(), mid, cgal::Kernel()) == CGAL::ON_UNBOUNDED_SIDE) return false;
+    // Between cuts a piece of the edge touches no wall, so it is wholly inside,
+    // outside or on a wall: its midpoint decides. (Testing only the whole
+    // edge's midpoint misses an edge leaving and re-entering through two
+    // boundary vertices.)
+    std::sort(cuts.begin(), cuts.end());
+    for (size_t k = 0; k + 1 < cuts.size(); ++k) {
+      if (cuts[k + 1] - cuts[k] < 1e-12) continue;
+      const double t = 0.5 * (cuts[k] + cuts[k + 1]);
+      if (outside(a.source().x() + t * dx, a.source().y() + t * dy)) return false;
+    }
   }
   return true;
 }
