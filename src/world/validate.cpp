@@ -11,14 +11,22 @@
 namespace deixis::world {
 namespace {
 
+constexpr double kMaxCoordinate = 1e9;  // m
+
 // Structural checks of one ring; true when it is safe to use geometrically.
 bool check_ring(const Ring& r, const std::string& path, Diagnostics& out) {
   auto err = [&](std::string msg) { out.push_back({"", 0, 0, path, std::move(msg)}); };
-  for (const auto& p : r)
+  for (const auto& p : r) {
     if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
       err("vertex coordinates must be finite numbers");
       return false;
     }
+    // Far beyond any real site; squares and cross products would overflow.
+    if (std::abs(p.x()) > kMaxCoordinate || std::abs(p.y()) > kMaxCoordinate) {
+      err(fmt::format("vertex ({}, {}) is out of range: coordinates must be within +-1e9 m", p.x(), p.y()));
+      return false;
+    }
+  }
   if (r.size() < 3) {
     err(fmt::format("a polygon needs at least 3 vertices, got {}", r.size()));
     return false;
