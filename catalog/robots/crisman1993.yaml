@@ -40,7 +40,7 @@ mediator:
   safety_distance_m: 1.0 # a reading below this blocks its steering direction (ours)
   lookahead_s: 1.0       # ... plus the distance covered in this time at the current speed (ours)
   side_distance_m: 0.45  # readings below this within 45 deg block a direction too (ours)
-  speed_gain: 0.8        # 1/s: speed <= gain * (free distance ahead - radius): slower when closer
+  speed_gain: 1.0        # 1/s: speed <= gain * (free distance ahead - radius): slower when closer
   steering_step_deg: 30  # (paper: the sonar's resolution)
   min_speed: 0.05        # m/s
-  target_gain: 1.2       # 1/s: slows into the stop distance
+  target_gain: 2.0       # 1/s: slows into the stop distance

@@ -58,8 +58,16 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
     return out;
   }
   // Slower when closer: speed grows with the free distance ahead of the body.
-  // Both where it will go and where it is going now (the base turns slowly).
-  const double ahead = std::min(min_reading_near(ring, scan, out.steer, kPi / 4), min_reading_near(ring, scan, 0.0, kPi / 4));
+  // Free distance in the cones of the chosen direction and of the current
+  // heading (the base turns slowly, so it still moves along the latter).
+  auto cone_reading = [&](double a) {
+    int first, n;
+    ring.sensors_covering(a, first, n);
+    double r = ring.config().max_range;
+    for (int k = 0; k < n; ++k) r = std::min(r, scan.range[(first + k) % scan.count]);
+    return r;
+  };
+  const double ahead = std::min(cone_reading(out.steer), cone_reading(0.0));
   double v = std::min(p.max_speed, m.speed_gain * std::max(0.0, ahead - p.radius));
   v = std::min(v, m.target_gain * std::max(0.0, in.stop_range));
   v = std::min(v, in.speed_cap);

@@ -36,10 +36,10 @@ struct Mediator {
   double safety_distance = 1.0;  // m: a sonar reading below this blocks its steering direction
   double lookahead = 1.0;        // s: ... plus the distance covered in this time at the current speed
   double side_distance = 0.45;   // m: readings below this block neighbouring directions too
-  double speed_gain = 0.8;       // 1/s: speed <= gain * (nearest obstacle ahead - radius)
+  double speed_gain = 1.0;       // 1/s: speed <= gain * (nearest obstacle ahead - radius)
   double steering_step = 0.5236; // rad, the paper's 30 degree sonar resolution
   double min_speed = 0.05;       // m/s, creeping speed when turning hard or close to walls
-  double target_gain = 1.2;      // 1/s: speed <= gain * (target range - stop distance)
+  double target_gain = 2.0;      // 1/s: speed <= gain * (target range - stop distance)
 };
 
 struct RobotProfile {
