@@ -1,0 +1,548 @@
+#include "load/experiment_file.hpp"
+
+#include <glob.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "common/angles.hpp"
+#include "common/hash.hpp"
+#include "experiment/overrides.hpp"
+#include "experiment/tasks.hpp"
+#include "load/environment_file.hpp"
+#include "load/primitives_file.hpp"
+#include "load/robot_file.hpp"
+#include "load/yaml_reader.hpp"
+
+namespace deixis::load {
+
+using namespace detail;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kMaxRepetitions = 100000;
+constexpr int kMaxTraces = 100;              // traces kept per task: they are big
+constexpr std::size_t kMaxSweepPoints = 100000;
+
+std::string suggest(const std::string& word, const std::vector<std::string>& known) {
+  std::string best;
+  size_t best_d = std::max<size_t>(3, word.size() / 3);
+  for (const auto& k : known) {
+    const size_t d = edit_distance(word, k);
+    if (d < best_d) best_d = d, best = k;
+  }
+  if (!best.empty()) return fmt::format(" (did you mean '{}'?)", best);
+  if (known.empty() || known.size() > 30) return "";
+  std::string list;
+  for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+  return fmt::format(" (known: {})", list);
+}
+
+std::optional<long long> int_in(Ctx& ctx, const YAML::Node& n, const std::string& path, long long lo, long long hi) {
+  auto v = read_int(ctx, n, path);
+  if (!v) return std::nullopt;
+  if (*v < lo || *v > hi) {
+    ctx.error(n, path, fmt::format("must be between {} and {}, got {}", lo, hi, *v));
+    return std::nullopt;
+  }
+  return v;
+}
+
+// lo < v <= hi
+std::optional<double> positive_up_to(Ctx& ctx, const YAML::Node& n, const std::string& path, double hi) {
+  auto v = read_number(ctx, n, path);
+  if (!v) return std::nullopt;
+  if (!(*v > 0) || *v > hi) {
+    ctx.error(n, path, fmt::format("must be > 0 and <= {}, got {}", hi, n.Scalar()));
+    return std::nullopt;
+  }
+  return v;
+}
+
+bool safe_name(const std::string& s) {
+  if (s.empty() || s.size() > 100 || s[0] == '.' || s[0] == '-') return false;
+  for (unsigned char c : s)
+    if (!(std::isalnum(c) || c == '_' || c == '-' || c == '.')) return false;
+  return true;
+}
+
+bool has_glob_chars(const std::string& s) { return s.find_first_of("*?[") != std::string::npos; }
+
+bool is_bare_name(const std::string& s) {
+  if (s.find('/') != std::string::npos) return false;
+  auto ends = [&](const char* suf) {
+    const std::string x(suf);
+    return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
+  };
+  return !ends(".yaml") && !ends(".yml");
+}
+
+std::vector<std::string> stems_in(const std::string& dir) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->path().extension() == ".yaml") out.push_back(it->path().stem().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<std::string> glob_files(const std::string& pattern) {
+  glob_t g{};
+  std::vector<std::string> out;
+  if (::glob(pattern.c_str(), 0, nullptr, &g) == 0)
+    for (size_t i = 0; i < g.gl_pathc; ++i) {
+      std::error_code ec;
+      if (fs::is_regular_file(g.gl_pathv[i], ec)) out.emplace_back(g.gl_pathv[i]);
+    }
+  globfree(&g);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+struct EnvEntry {
+  std::string file;
+  YAML::Node node;  // the list item that named it
+  std::string path; // its key path
+};
+
+void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const ExperimentOptions& opt,
+               experiment::Spec& spec) {
+  MapReader m(ctx, root, "$");
+  spec.catalog_dir = opt.catalog_dir;
+
+  // --- name
+  spec.name = stem;
+  if (auto n = m.get("name", false)) {
+    if (auto s = read_string(ctx, *n, "$.name")) {
+      if (!safe_name(*s))
+        ctx.error(*n, "$.name",
+                  fmt::format("'{}' is not a valid experiment name (letters, digits, '_', '-', '.'; it names result files)", *s));
+      spec.name = *s;
+    }
+  } else if (!safe_name(stem)) {
+    ctx.error(root, "$", fmt::format("the file name '{}' is not a valid experiment name: add a name: key", stem));
+  }
+  spec.description = string_field(m, "description", false).value_or("");
+
+  // --- catalog and robot (everything else is checked against them)
+  const std::string cat_file = opt.catalog_dir + "/primitives.yaml";
+  auto cat = check_primitive_catalog_file(cat_file);
+  for (auto& d : cat.problems) ctx.diagnostics().push_back(d);
+  const bool have_catalog = cat.catalog.has_value();
+  if (have_catalog) {
+    spec.catalog = std::move(*cat.catalog);
+    spec.catalog_file_hash = file_hash_hex(cat_file);
+  }
+
+  bool have_robot = false;
+  spec.robot = "crisman1993";
+  std::optional<YAML::Node> robot_node = m.get("robot", false);
+  if (robot_node) {
+    if (auto s = read_string(ctx, *robot_node, "$.robot")) spec.robot = *s;
+    else robot_node.reset(), spec.robot.clear();
+  }
+  if (!spec.robot.empty()) {
+    spec.robot_file = robot_path(spec.robot, opt.catalog_dir);
+    std::error_code ec;
+    if (!fs::is_regular_file(spec.robot_file, ec)) {
+      const std::string msg =
+          is_bare_name(spec.robot)
+              ? fmt::format("no robot named '{}' ({} does not exist){}", spec.robot, spec.robot_file,
+                            suggest(spec.robot, stems_in(opt.catalog_dir + "/robots")))
+              : fmt::format("robot file '{}' does not exist", spec.robot_file);
+      if (robot_node) ctx.error(*robot_node, "$.robot", msg);
+      else ctx.error(root, "$.robot", msg);
+    } else {
+      auto r = check_robot_file(spec.robot_file);
+      for (auto& d : r.problems) ctx.diagnostics().push_back(d);
+      if (r.robot) {
+        spec.robot_profile = *r.robot;
+        spec.robot_file_hash = file_hash_hex(spec.robot_file);
+        have_robot = true;
+      }
+    }
+  }
+  const bool base_ok = have_catalog && have_robot;
+
+  // --- primitive sets
+  if (auto n = m.get("primitive_sets", true)) {
+    if (auto list = read_string_list(ctx, *n, "$.primitive_sets")) {
+      if (list->empty()) ctx.error(*n, "$.primitive_sets", "list at least one primitive set");
+      std::vector<std::string> known;
+      for (const auto& [k, v] : spec.catalog.sets) known.push_back(k);
+      std::set<std::string> seen;
+      for (size_t i = 0; i < list->size(); ++i) {
+        const auto& s = (*list)[i];
+        const std::string p = fmt::format("$.primitive_sets[{}]", i);
+        if (!seen.insert(s).second) ctx.error((*n)[i], p, fmt::format("primitive set '{}' is listed twice", s));
+        else if (have_catalog && !spec.catalog.find_set(s))
+          ctx.error((*n)[i], p, fmt::format("no primitive set named '{}' in {}{}", s, cat_file, suggest(s, known)));
+        spec.primitive_sets.push_back(s);
+      }
+    }
+  }
+
+  // --- counts and bounds
+  if (auto n = m.get("repetitions", false))
+    if (auto v = int_in(ctx, *n, "$.repetitions", 1, kMaxRepetitions)) spec.repetitions = static_cast<int>(*v);
+  if (auto n = m.get("seed", false))
+    if (auto v = int_in(ctx, *n, "$.seed", 0, 9000000000000000LL)) spec.seed = static_cast<std::uint64_t>(*v);
+  spec.traces = std::min(1, spec.repetitions);
+  if (auto n = m.get("traces", false))
+    if (auto v = int_in(ctx, *n, "$.traces", 0, kMaxTraces)) {
+      if (*v > spec.repetitions)
+        ctx.error(*n, "$.traces", fmt::format("traces ({}) cannot exceed repetitions ({})", *v, spec.repetitions));
+      spec.traces = static_cast<int>(*v);
+    }
+  if (auto n = m.get("planner", false)) {
+    MapReader p(ctx, *n, "$.planner");
+    auto& b = spec.planner;
+    if (auto x = p.get("max_commands", false))
+      if (auto v = int_in(ctx, *x, "$.planner.max_commands", 1, 20)) b.max_commands = static_cast<int>(*v);
+    if (auto x = p.get("max_expansions", false))
+      if (auto v = int_in(ctx, *x, "$.planner.max_expansions", 1, 10000000)) b.max_expansions = static_cast<int>(*v);
+    if (auto x = p.get("max_candidates", false))
+      if (auto v = int_in(ctx, *x, "$.planner.max_candidates", 1, 1000)) b.max_candidates = static_cast<int>(*v);
+    if (auto x = p.get("quantum_xy_m", false))
+      if (auto v = positive_up_to(ctx, *x, "$.planner.quantum_xy_m", 10.0)) b.quantum_xy = *v;
+    if (auto x = p.get("quantum_heading_deg", false))
+      if (auto v = positive_up_to(ctx, *x, "$.planner.quantum_heading_deg", 180.0)) b.quantum_heading = deg2rad(*v);
+    p.finish();
+  }
+  if (auto n = m.get("episode", false)) {
+    MapReader p(ctx, *n, "$.episode");
+    if (auto x = p.get("max_time_s", false))
+      if (auto v = positive_up_to(ctx, *x, "$.episode.max_time_s", 86400.0)) spec.episode.max_time_s = *v;
+    if (auto x = p.get("max_steps", false))
+      if (auto v = int_in(ctx, *x, "$.episode.max_steps", 1, 1000000000)) spec.episode.max_steps = static_cast<std::uint64_t>(*v);
+    p.finish();
+  }
+
+  // --- fixed overrides: the file's, then the command line's
+  std::vector<std::string> known_paths;
+  if (have_catalog) known_paths = experiment::known_paths(spec.catalog);
+  auto check_path = [&](const std::string& path) -> std::string {
+    if (!have_catalog) return "";
+    auto why = experiment::check_override_path(spec.catalog, path);
+    return why.empty() ? why : why + suggest(path, known_paths);
+  };
+  std::set<std::string> fixed;
+  if (auto n = m.get("params", false)) {
+    MapReader p(ctx, *n, "$.params");
+    for (const auto& [key, v] : p.entries()) {
+      p.get(key, false);
+      const std::string kp = "$.params." + key;
+      if (auto why = check_path(key); !why.empty()) {
+        ctx.error(v, kp, why);
+        continue;
+      }
+      auto num = read_number(ctx, v, kp);
+      if (!num) continue;
+      if (base_ok) {
+        try {
+          experiment::apply_override(spec.robot_profile, spec.catalog, key, *num);
+        } catch (const std::invalid_argument& e) {
+          ctx.error(v, kp, e.what());
+          continue;
+        }
+      }
+      spec.params.emplace_back(key, *num);
+      fixed.insert(key);
+    }
+    p.finish();
+  }
+  for (const auto& [key, value] : opt.params) {
+    if (auto why = check_path(key); !why.empty()) {
+      ctx.diagnostics().push_back({"--param", 0, 0, key, why});
+      continue;
+    }
+    if (base_ok) {
+      try {
+        experiment::apply_override(spec.robot_profile, spec.catalog, key, value);
+      } catch (const std::invalid_argument& e) {
+        ctx.diagnostics().push_back({"--param", 0, 0, key, e.what()});
+        continue;
+      }
+    }
+    spec.params.emplace_back(key, value);
+    fixed.insert(key);
+  }
+
+  // --- sweep
+  std::set<double> radii;
+  if (have_robot) radii.insert(spec.robot_profile.radius);
+  if (auto n = m.get("sweep", false)) {
+    MapReader p(ctx, *n, "$.sweep");
+    const auto entries = p.entries();
+    if (p.ok() && entries.empty()) ctx.error(*n, "$.sweep", "the sweep is empty: give at least one parameter path with values, or remove sweep:");
+    std::size_t points = 1;
+    for (const auto& [key, v] : entries) {
+      p.get(key, false);
+      const std::string kp = "$.sweep." + key;
+      if (auto why = check_path(key); !why.empty()) {
+        ctx.error(v, kp, why);
+        continue;
+      }
+      if (fixed.count(key)) {
+        ctx.error(v, kp, fmt::format("'{}' is both swept and fixed (params: or --param): drop one", key));
+        continue;
+      }
+      experiment::SweepAxis axis{key, {}};
+      bool ok = true;
+      if (!read_seq(ctx, v, kp, [&](const YAML::Node& item, const std::string& ip) {
+        auto num = read_number(ctx, item, ip);
+        if (!num) return void(ok = false);
+        if (std::find(axis.values.begin(), axis.values.end(), *num) != axis.values.end()) {
+          ctx.error(item, ip, fmt::format("value {} is listed twice", item.Scalar()));
+          return void(ok = false);
+        }
+        if (base_ok) {
+          robot::RobotProfile r = spec.robot_profile;  // a copy: validate the value alone
+          primitives::Catalog c = spec.catalog;
+          try {
+            experiment::apply_override(r, c, key, *num);
+          } catch (const std::invalid_argument& e) {
+            ctx.error(item, ip, e.what());
+            return void(ok = false);
+          }
+          if (key == "robot.radius") radii.insert(r.radius);
+        }
+        axis.values.push_back(*num);
+      }))
+        ok = false;
+      if (!ok) continue;
+      if (axis.values.empty()) {
+        ctx.error(v, kp, "a swept parameter needs at least one value");
+        continue;
+      }
+      points *= axis.values.size();
+      if (points > kMaxSweepPoints) {
+        ctx.error(v, kp, fmt::format("the sweep grid has more than {} points", kMaxSweepPoints));
+        break;
+      }
+      spec.sweep.push_back(std::move(axis));
+    }
+    p.finish();
+  }
+
+  // --- variants: explicit points (parameter combinations a grid cannot express)
+  if (auto n = m.get("variants", false)) {
+    std::set<std::string> swept;
+    for (const auto& a : spec.sweep) swept.insert(a.path);
+    std::vector<std::string> first_keys;
+    std::set<std::vector<std::pair<std::string, double>>> seen;
+    const bool ok = read_seq(ctx, *n, "$.variants", [&](const YAML::Node& item, const std::string& ip) {
+      MapReader p(ctx, item, ip);
+      if (!p.ok()) return;
+      std::vector<std::pair<std::string, double>> point;
+      std::vector<std::string> keys;
+      bool good = true;
+      robot::RobotProfile r = spec.robot_profile;  // a copy: validate the combination
+      primitives::Catalog c = spec.catalog;
+      for (const auto& [key, v] : p.entries()) {
+        p.get(key, false);
+        const std::string kp = ip + "." + key;
+        keys.push_back(key);
+        if (auto why = check_path(key); !why.empty()) {
+          ctx.error(v, kp, why), good = false;
+          continue;
+        }
+        if (fixed.count(key) || swept.count(key)) {
+          ctx.error(v, kp, fmt::format("'{}' is also {}: drop one", key, fixed.count(key) ? "fixed" : "swept")), good = false;
+          continue;
+        }
+        auto num = read_number(ctx, v, kp);
+        if (!num) {
+          good = false;
+          continue;
+        }
+        if (base_ok) {
+          try {
+            experiment::apply_override(r, c, key, *num);
+          } catch (const std::invalid_argument& e) {
+            ctx.error(v, kp, e.what()), good = false;
+            continue;
+          }
+        }
+        point.emplace_back(key, *num);
+      }
+      if (keys.empty()) {
+        ctx.error(item, ip, "a variant sets at least one parameter");
+        return;
+      }
+      std::vector<std::string> sorted_keys = keys;
+      std::sort(sorted_keys.begin(), sorted_keys.end());
+      if (first_keys.empty()) first_keys = sorted_keys;
+      else if (sorted_keys != first_keys) {
+        std::string list;
+        for (const auto& k : first_keys) list += (list.empty() ? "" : ", ") + k;
+        ctx.error(item, ip, fmt::format("every variant must set the same parameters as the first ({})", list));
+        return;
+      }
+      if (!good) return;
+      auto canon = point;
+      std::sort(canon.begin(), canon.end());
+      if (!seen.insert(canon).second) {
+        ctx.error(item, ip, "this variant repeats an earlier one");
+        return;
+      }
+      if (base_ok) radii.insert(r.radius);
+      spec.variants.push_back(std::move(point));
+    });
+    if (ok && n->size() == 0) ctx.error(*n, "$.variants", "an empty variants list: give at least one, or remove variants:");
+  }
+
+  // --- environments: names, paths and globs
+  std::vector<EnvEntry> files;
+  if (auto n = m.get("environments", true)) {
+    std::set<std::string> seen_files;
+    const auto known = stems_in(opt.environments_dir);
+    bool ok = read_seq(ctx, *n, "$.environments", [&](const YAML::Node& item, const std::string& ip) {
+      auto s = read_string(ctx, item, ip);
+      if (!s) return;
+      std::vector<std::string> matches;
+      if (s->empty()) {
+        ctx.error(item, ip, "empty environment name");
+        return;
+      } else if (has_glob_chars(*s)) {
+        matches = glob_files(*s);
+        if (matches.empty()) {
+          ctx.error(item, ip, fmt::format("the glob '{}' matches no file (relative to {})", *s, fs::current_path().string()));
+          return;
+        }
+      } else if (is_bare_name(*s)) {
+        const std::string f = opt.environments_dir + "/" + *s + ".yaml";
+        std::error_code ec;
+        if (!fs::is_regular_file(f, ec)) {
+          ctx.error(item, ip, fmt::format("no environment named '{}' ({} does not exist){}", *s, f, suggest(*s, known)));
+          return;
+        }
+        matches.push_back(f);
+      } else {
+        std::error_code ec;
+        if (!fs::is_regular_file(*s, ec)) {
+          ctx.error(item, ip, fmt::format("environment file '{}' does not exist", *s));
+          return;
+        }
+        matches.push_back(*s);
+      }
+      for (const auto& f : matches) {
+        std::error_code ec;
+        const std::string canon = fs::weakly_canonical(f, ec).string();
+        if (!seen_files.insert(ec ? f : canon).second) continue;  // named twice (a name and a glob): once
+        files.push_back({f, item, ip});
+      }
+    });
+    if (ok && n->size() == 0) ctx.error(*n, "$.environments", "list at least one environment");
+  }
+  // Each environment checked for the experiment's robot (the largest swept radius).
+  const double radius = radii.empty() ? world::ValidationOptions{}.robot_radius : *radii.rbegin();
+  std::map<std::string, std::string> names;  // environment name -> file
+  for (const auto& f : files) {
+    auto c = check_environment_file(f.file, world::ValidationOptions{radius});
+    if (!c.env) {
+      for (auto& d : c.problems) ctx.diagnostics().push_back(d);
+      const bool nominal_ok = check_environment_file(f.file).env.has_value();
+      ctx.error(f.node, f.path,
+                nominal_ok ? fmt::format("environment '{}' has no room for this experiment's robot (radius {} m): see above",
+                                         f.file, radius)
+                           : fmt::format("environment '{}' is invalid: see above", f.file));
+      continue;
+    }
+    if (auto [it, fresh] = names.emplace(c.env->name, f.file); !fresh) {
+      ctx.error(f.node, f.path,
+                fmt::format("environment name '{}' of {} is also the name of {}", c.env->name, f.file, it->second));
+      continue;
+    }
+    spec.environments.push_back(std::move(*c.env));
+  }
+
+  // --- optional restriction of pairs
+  auto read_ids = [&](const std::string& key, bool starts, std::vector<std::string>& out) {
+    auto n = m.get(key, false);
+    if (!n) return;
+    auto list = read_string_list(ctx, *n, "$." + key);
+    if (!list) return;
+    if (list->empty()) ctx.error(*n, "$." + key, fmt::format("an empty {} list selects nothing: remove it to keep all", key));
+    std::set<std::string> seen;
+    for (size_t i = 0; i < list->size(); ++i) {
+      const auto& id = (*list)[i];
+      const std::string ip = fmt::format("$.{}[{}]", key, i);
+      if (!seen.insert(id).second) {
+        ctx.error((*n)[i], ip, fmt::format("'{}' is listed twice", id));
+        continue;
+      }
+      std::vector<std::string> known;
+      bool found = false;
+      for (const auto& e : spec.environments) {
+        if (starts) {
+          for (const auto& s : e.starts) known.push_back(s.id), found = found || s.id == id;
+        } else {
+          for (const auto& g : e.goals) known.push_back(g.id), found = found || g.id == id;
+        }
+      }
+      if (!found && !spec.environments.empty())
+        ctx.error((*n)[i], ip, fmt::format("no environment of this experiment has a {} '{}'{}",
+                                           starts ? "start" : "goal", id, suggest(id, known)));
+      out.push_back(id);
+    }
+  };
+  read_ids("starts", true, spec.starts);
+  read_ids("goals", false, spec.goals);
+  m.finish();
+}
+
+ExperimentCheck finish(Ctx& ctx, std::optional<YAML::Node> root, const std::string& stem, const std::string& file,
+                       const ExperimentOptions& opt) {
+  ExperimentCheck out;
+  if (root) {
+    experiment::Spec spec;
+    spec.source_file = file;
+    read_spec(ctx, *root, stem, opt, spec);
+    if (!ctx.failed()) {
+      try {
+        const auto tasks = experiment::expand(spec, experiment::sweep_points(spec));
+        if (tasks.empty()) ctx.error(*root, "$", "the experiment expands to no tasks (no start-goal pairs)");
+      } catch (const std::exception& e) {
+        ctx.error(*root, "$", e.what());
+      }
+    }
+    if (!ctx.failed()) out.spec = std::move(spec);
+  }
+  out.problems = ctx.diagnostics();
+  return out;
+}
+
+}  // namespace
+
+ExperimentCheck check_experiment_text(const std::string& text, const std::string& display_name,
+                                      const ExperimentOptions& opt) {
+  Ctx ctx(display_name);
+  auto root = parse_text(ctx, text);
+  auto out = finish(ctx, root, fs::path(display_name).stem().string(), "", opt);
+  if (out.spec) out.spec->file_hash = hex64(stable_hash(text));
+  return out;
+}
+
+ExperimentCheck check_experiment_file(const std::string& path, const ExperimentOptions& opt) {
+  Ctx ctx(path);
+  auto root = parse_file(ctx, path);
+  auto out = finish(ctx, root, fs::path(path).stem().string(), path, opt);
+  if (out.spec) out.spec->file_hash = file_hash_hex(path);
+  return out;
+}
+
+experiment::Spec load_experiment(const std::string& path, const ExperimentOptions& opt) {
+  auto c = check_experiment_file(path, opt);
+  if (!c.spec) throw InputError(std::move(c.problems));
+  return std::move(*c.spec);
+}
+
+}  // namespace deixis::load
