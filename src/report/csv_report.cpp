@@ -1,0 +1,191 @@
+#include "report/csv_report.hpp"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "common/csv.hpp"
+
+namespace deixis::report {
+
+namespace {
+
+// Undefined values are empty fields (spreadsheets and pandas read them as missing).
+std::string value(double v) { return std::isnan(v) ? std::string() : num(v); }
+
+double ratio(double num_, double den) {
+  return den > 0 ? num_ / den : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+std::string commands_text(const std::string& commands_json) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(commands_json);
+  } catch (const nlohmann::json::exception&) {
+    return commands_json;
+  }
+  if (!j.is_array()) return commands_json;
+  std::string out;
+  for (const auto& c : j) {
+    if (!out.empty()) out += ';';
+    if (c.is_string()) {
+      out += c.get<std::string>();
+      continue;
+    }
+    if (!c.is_object() || !c.contains("primitive") || !c["primitive"].is_string()) return commands_json;
+    out += c["primitive"].get<std::string>();
+    out += ':';
+    std::vector<std::string> lms;
+    if (c.contains("landmarks") && c["landmarks"].is_array()) {
+      for (const auto& l : c["landmarks"])
+        if (l.is_string()) lms.push_back(l.get<std::string>());
+    } else if (c.contains("landmark") && c["landmark"].is_string()) {
+      lms.push_back(c["landmark"].get<std::string>());
+    }
+    for (std::size_t i = 0; i < lms.size(); ++i) out += (i ? "+" : "") + lms[i];
+  }
+  return out;
+}
+
+namespace {
+
+PairSummary summarize(const store::TaskRecord& t) {
+  PairSummary p;
+  p.task_id = t.task_id;
+  p.key = t.key;
+  p.task_status = std::string(store::to_string(t.status));
+  p.error = t.error;
+  p.plan_status = t.plan.status;
+  p.commands = commands_text(t.plan.commands);
+  p.words = t.plan.words;
+  p.plan_detail = t.plan.detail;
+  p.n_commands = t.plan.n_commands;
+  p.reference_length_m = t.plan.reference_length_m;
+  std::map<std::string, int> outcomes;
+  for (const auto& e : t.episodes) {
+    ++p.repetitions;
+    if (e.success) ++p.successes;
+    if (!std::isnan(e.spl)) p.spl_sum += e.spl;
+    ++outcomes[e.outcome];
+  }
+  p.outcomes.assign(outcomes.begin(), outcomes.end());
+  return p;
+}
+
+std::string episodes_header() {
+  return csv_row({"experiment", "task_id", "environment", "env_hash", "start", "goal", "primitive_set",
+                  "sweep_point", "repetition", "seed", "success", "outcome", "detail", "task_status", "plan_status",
+                  "commands", "n_commands", "commands_issued", "commands_completed", "path_length_m",
+                  "reference_length_m", "spl", "sim_time_s", "min_clearance_m", "steps", "final_x", "final_y"});
+}
+
+void episode_rows(const store::TaskRecord& t, std::ostream& out) {
+  const auto& k = t.key;
+  const std::string commands = commands_text(t.plan.commands);
+  for (const auto& e : t.episodes)
+    out << csv_row({k.experiment, t.task_id, k.environment, k.env_hash, k.start, k.goal, k.primitive_set,
+                    k.sweep_point, std::to_string(e.repetition), std::to_string(e.seed), e.success ? "1" : "0",
+                    e.outcome, e.detail, std::string(store::to_string(t.status)), t.plan.status, commands,
+                    std::to_string(t.plan.n_commands), std::to_string(e.commands_issued),
+                    std::to_string(e.commands_completed), value(e.path_length_m), value(e.reference_length_m),
+                    value(e.spl), value(e.sim_time_s), value(e.min_clearance_m), std::to_string(e.steps),
+                    value(e.final_x), value(e.final_y)});
+}
+
+}  // namespace
+
+std::vector<PairSummary> pair_summaries(const store::ResultStore& s) {
+  std::vector<PairSummary> out;
+  s.for_each_task([&out](const store::TaskRecord& t) { out.push_back(summarize(t)); });
+  return out;
+}
+
+std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
+  using Group = std::tuple<std::string, std::string, std::string, std::string>;
+  std::map<Group, CoverageRow> groups;
+  std::map<Group, double> spl;
+  for (const auto& p : pairs) {
+    const Group g{p.key.experiment, p.key.environment, p.key.primitive_set, p.key.sweep_point};
+    auto& r = groups[g];
+    r.experiment = p.key.experiment;
+    r.environment = p.key.environment;
+    r.primitive_set = p.key.primitive_set;
+    r.sweep_point = p.key.sweep_point;
+    ++r.pairs;
+    if (p.reachable()) ++r.reachable_pairs;
+    if (p.planned()) ++r.planned_pairs;
+    if (p.reachable() && p.successful()) ++r.successful_pairs;
+    r.episodes += p.repetitions;
+    r.successes += p.successes;
+    spl[g] += p.spl_sum;
+  }
+  std::vector<CoverageRow> out;
+  for (auto& [g, r] : groups) {
+    r.success_rate = ratio(static_cast<double>(r.successes), static_cast<double>(r.episodes));
+    r.coverage = ratio(r.successful_pairs, r.reachable_pairs);
+    r.mean_spl = ratio(spl[g], static_cast<double>(r.episodes));
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::vector<CoverageRow> coverage_rows(const store::ResultStore& s) { return coverage_rows(pair_summaries(s)); }
+
+void write_episodes_csv(const store::ResultStore& s, std::ostream& out) {
+  out << episodes_header();
+  s.for_each_task([&out](const store::TaskRecord& t) { episode_rows(t, out); });
+}
+
+std::string episodes_csv(const store::ResultStore& s) {
+  std::ostringstream o;
+  write_episodes_csv(s, o);
+  return o.str();
+}
+
+std::string tasks_csv(const std::vector<PairSummary>& pairs) {
+  std::string out = csv_row({"experiment", "task_id", "environment", "env_hash", "start", "goal", "primitive_set",
+                             "sweep_point", "task_status", "error", "plan_status", "plan_detail", "commands",
+                             "n_commands", "words", "reference_length_m", "episodes", "successes", "successful"});
+  for (const auto& p : pairs) {
+    const auto& k = p.key;
+    out += csv_row({k.experiment, p.task_id, k.environment, k.env_hash, k.start, k.goal, k.primitive_set,
+                    k.sweep_point, p.task_status, p.error, p.plan_status, p.plan_detail, p.commands,
+                    std::to_string(p.n_commands), p.words, value(p.reference_length_m), std::to_string(p.repetitions),
+                    std::to_string(p.successes), p.successful() ? "1" : "0"});
+  }
+  return out;
+}
+
+std::string coverage_csv(const std::vector<CoverageRow>& rows) {
+  std::string out = csv_row({"experiment", "environment", "primitive_set", "sweep_point", "pairs", "reachable_pairs",
+                             "planned_pairs", "successful_pairs", "episodes", "successes", "success_rate", "coverage",
+                             "mean_spl"});
+  for (const auto& r : rows)
+    out += csv_row({r.experiment, r.environment, r.primitive_set, r.sweep_point, std::to_string(r.pairs),
+                    std::to_string(r.reachable_pairs), std::to_string(r.planned_pairs),
+                    std::to_string(r.successful_pairs), std::to_string(r.episodes), std::to_string(r.successes),
+                    value(r.success_rate), value(r.coverage), value(r.mean_spl)});
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> csv_files(const store::ResultStore& s) {
+  // One pass, one read transaction: the three files describe the same snapshot
+  // even while a sweep is still writing.
+  std::ostringstream episodes;
+  episodes << episodes_header();
+  std::vector<PairSummary> pairs;
+  s.for_each_task([&](const store::TaskRecord& t) {
+    episode_rows(t, episodes);
+    pairs.push_back(summarize(t));
+  });
+  return {{"episodes.csv", episodes.str()},
+          {"tasks.csv", tasks_csv(pairs)},
+          {"coverage.csv", coverage_csv(coverage_rows(pairs))}};
+}
+
+}  // namespace deixis::report

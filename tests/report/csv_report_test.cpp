@@ -1,0 +1,194 @@
+// CSV tables from hand-built stores: quoting, determinism, coverage arithmetic.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/csv.hpp"
+#include "report/csv_report.hpp"
+#include "store/result_store.hpp"
+#include "store/sample_records.hpp"
+#include "support/test_paths.hpp"
+
+namespace deixis::report {
+namespace {
+
+using test::sample_meta;
+using test::sample_task;
+using test::TaskSpec;
+
+// RFC 4180 reader, to check that what we write reads back field for field.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, any = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
+      else if (c == '"') quoted = false;
+      else field += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      row.push_back(field), field.clear();
+    } else if (c == '\n') {
+      row.push_back(field), field.clear();
+      rows.push_back(row), row.clear();
+    } else {
+      field += c;
+    }
+    any = true;
+  }
+  EXPECT_FALSE(quoted) << "unterminated quote";
+  EXPECT_TRUE(!any || text.back() == '\n') << "last row without a newline";
+  return rows;
+}
+
+store::ResultStore store_with(const std::string& dir, const std::vector<store::TaskRecord>& tasks) {
+  auto s = store::ResultStore::open(dir + "/r.db", sample_meta());
+  s.write_tasks(tasks);
+  return s;
+}
+
+TEST(CommandsText, PlanJsonBecomesPrimitiveColonLandmark) {
+  EXPECT_EQ(commands_text(R"([{"primitive":"approach","landmark":"tv"},{"primitive":"pass_left","landmark":"sofa"}])"),
+            "approach:tv;pass_left:sofa");
+  EXPECT_EQ(commands_text(R"([{"primitive":"go_between","landmarks":["jamb_l","jamb_r"]}])"),
+            "go_between:jamb_l+jamb_r");
+  EXPECT_EQ(commands_text("[]"), "");
+  EXPECT_EQ(commands_text("approach:tv"), "approach:tv");  // not JSON: as it is
+}
+
+TEST(EpisodesCsv, QuotesNamesWithCommasQuotesAndNewlines) {
+  const auto dir = test::temp_dir("csv");
+  TaskSpec spec;
+  spec.environment = "living room, \"west\"";
+  spec.start = "door\nnorth";
+  spec.goal = "plain";
+  auto t = sample_task(spec);
+  t.episodes[2].detail = "hit \"sofa\", then stopped";
+  auto s = store_with(dir, {t});
+  const std::string csv = episodes_csv(s);
+  EXPECT_NE(csv.find("\"living room, \"\"west\"\"\""), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\"door\nnorth\""), std::string::npos) << csv;
+  const auto rows = parse_csv(csv);
+  ASSERT_EQ(rows.size(), 4u);  // header + 3 repetitions
+  const auto& head = rows[0];
+  auto col = [&head](const std::string& name) {
+    const auto it = std::find(head.begin(), head.end(), name);
+    EXPECT_NE(it, head.end()) << name;
+    return static_cast<std::size_t>(it - head.begin());
+  };
+  for (const auto& r : rows) EXPECT_EQ(r.size(), head.size());
+  EXPECT_EQ(rows[1][col("environment")], spec.environment);
+  EXPECT_EQ(rows[1][col("start")], spec.start);
+  EXPECT_EQ(rows[3][col("detail")], "hit \"sofa\", then stopped");
+  EXPECT_EQ(rows[1][col("commands")], "approach:tv;go_between:a+b");
+  EXPECT_EQ(rows[1][col("seed")], std::to_string(t.episodes[0].seed));
+  EXPECT_EQ(rows[2][col("repetition")], "1");
+  EXPECT_EQ(rows[3][col("success")], "0");
+  EXPECT_EQ(rows[1][col("spl")], "0.875");
+  // No wall-clock columns.
+  for (const auto& h : head) EXPECT_EQ(h.find("wall"), std::string::npos) << h;
+  for (const char* required : {"experiment", "task_id", "env_hash", "primitive_set", "sweep_point", "outcome",
+                               "plan_status", "commands_issued", "path_length_m", "reference_length_m",
+                               "sim_time_s", "min_clearance_m", "steps"})
+    col(required);
+}
+
+TEST(EpisodesCsv, EqualResultSetsGiveIdenticalBytesWhateverTheWriteOrder) {
+  std::vector<store::TaskRecord> tasks;
+  for (const char* env : {"b", "a", "c"})
+    for (const char* start : {"s2", "s1"})
+      for (const char* sweep : {R"({"k":2})", R"({"k":1})"})
+        tasks.push_back(sample_task({.environment = env, .start = start, .sweep = sweep}));
+  const auto d1 = test::temp_dir("csv"), d2 = test::temp_dir("csv");
+  auto s1 = store_with(d1, tasks);
+  // The other order, in small batches, with other wall times and attempts.
+  auto s2 = store::ResultStore::open(d2 + "/r.db", sample_meta());
+  for (auto it = tasks.rbegin(); it != tasks.rend(); ++it) {
+    auto t = *it;
+    t.wall_s *= 3;
+    t.plan.plan_wall_s = 9;
+    t.attempts = 2;
+    std::reverse(t.episodes.begin(), t.episodes.end());
+    s2.write_tasks({t});
+  }
+  const auto f1 = csv_files(s1), f2 = csv_files(s2);
+  ASSERT_EQ(f1.size(), f2.size());
+  for (std::size_t i = 0; i < f1.size(); ++i) {
+    EXPECT_EQ(f1[i].first, f2[i].first);
+    EXPECT_EQ(f1[i].second, f2[i].second) << f1[i].first;
+  }
+  const auto rows = parse_csv(f1[0].second);
+  ASSERT_EQ(rows.size(), 1 + tasks.size() * 3);
+  EXPECT_EQ(rows[1][2], "a");  // environment a first
+  EXPECT_EQ(rows[1][4], "s1");
+  EXPECT_EQ(rows[1][7], R"({"k":1})");
+  EXPECT_EQ(rows[1][8], "0");
+  EXPECT_EQ(rows[3][8], "2");
+}
+
+TEST(Coverage, ArithmeticOnAHandBuiltStore) {
+  const auto dir = test::temp_dir("csv");
+  std::vector<store::TaskRecord> t;
+  t.push_back(sample_task({.start = "p1", .repetitions = 3, .successes = 2}));  // successful: 2 of 3
+  t.push_back(sample_task({.start = "p2", .repetitions = 3, .successes = 1}));  // not: 1 of 3
+  t.push_back(sample_task({.start = "p3", .plan_status = "unreachable", .repetitions = 3, .successes = 0}));
+  t.push_back(sample_task({.start = "p4", .plan_status = "no_plan", .repetitions = 3, .successes = 0}));
+  t.push_back(sample_task({.start = "p5", .repetitions = 4, .successes = 2}));  // exactly half: not a majority
+  auto err = sample_task({.start = "p6"});
+  err.status = store::TaskStatus::error;
+  err.error = "exception: bad landmark";
+  err.plan.status = "error";
+  err.episodes.clear();
+  t.push_back(err);  // reachable as far as we know, no episodes: counts against coverage
+  t.push_back(sample_task({.set = "approach_only", .plan_status = "unreachable", .successes = 0}));
+  t.push_back(sample_task({.environment = "hall", .repetitions = 2, .successes = 2}));
+  auto s = store_with(dir, t);
+
+  const auto rows = coverage_rows(s);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].environment, "hall");
+  const auto& r = rows[1];
+  EXPECT_EQ(r.environment, "room");
+  EXPECT_EQ(r.primitive_set, "approach_only");
+  EXPECT_EQ(r.reachable_pairs, 0);
+  EXPECT_TRUE(std::isnan(r.coverage));
+  const auto& p = rows[2];
+  EXPECT_EQ(p.primitive_set, "paper");
+  EXPECT_EQ(p.pairs, 6);
+  EXPECT_EQ(p.reachable_pairs, 5);
+  EXPECT_EQ(p.planned_pairs, 3);
+  EXPECT_EQ(p.successful_pairs, 1);
+  EXPECT_EQ(p.episodes, 16);
+  EXPECT_EQ(p.successes, 5);
+  EXPECT_DOUBLE_EQ(p.success_rate, 5.0 / 16);
+  EXPECT_DOUBLE_EQ(p.coverage, 1.0 / 5);
+  EXPECT_DOUBLE_EQ(p.mean_spl, 5 * 0.875 / 16);
+
+  const std::string csv = coverage_csv(rows);
+  EXPECT_EQ(csv,
+            "experiment,environment,primitive_set,sweep_point,pairs,reachable_pairs,planned_pairs,successful_pairs,"
+            "episodes,successes,success_rate,coverage,mean_spl\n"
+            "unit,hall,paper,{},1,1,1,1,2,2,1,1,0.875\n"
+            "unit,room,approach_only,{},1,0,0,0,3,0,0,,0\n"
+            "unit,room,paper,{},6,5,3,1,16,5,0.3125,0.2,0.2734375\n");
+
+  // The error task shows in tasks.csv (it has no episode rows).
+  const auto tasks = parse_csv(tasks_csv(pair_summaries(s)));
+  ASSERT_EQ(tasks.size(), 1 + t.size());
+  bool seen = false;
+  for (const auto& row : tasks)
+    if (row[1] == err.task_id) {
+      seen = true;
+      EXPECT_EQ(row[8], "error");
+      EXPECT_EQ(row[9], "exception: bad landmark");
+      EXPECT_EQ(row[16], "0");
+    }
+  EXPECT_TRUE(seen);
+}
+
+}  // namespace
+}  // namespace deixis::report
