@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   deixis::app::add_draw(app, exit_code);
   deixis::app::add_episode(app, exit_code);
   deixis::app::add_plan(app, exit_code);
+  deixis::app::add_merge(app, exit_code);
+  deixis::app::add_report(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,88 @@
+// deixis report DB --out DIR: the tables (and, later, the HTML page) of a result set.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+#include "report/csv_report.hpp"
+#include "store/result_store.hpp"
+
+namespace deixis::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Writes every file under a temporary name first and renames them into place
+// only when all were written, so a failure leaves the folder as it was.
+std::vector<std::string> write_all(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw std::runtime_error(fmt::format("{}: exists and is not a folder", dir));
+  fs::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the folder: {}", dir, ec.message()));
+  std::vector<std::pair<fs::path, fs::path>> staged;  // (temporary, final)
+  auto discard = [&staged] {
+    std::error_code e;
+    for (const auto& [tmp, final_path] : staged) fs::remove(tmp, e);
+  };
+  for (const auto& [name, content] : files) {
+    const fs::path target = fs::path(dir) / name;
+    const fs::path tmp = fs::path(dir) / fmt::format(".{}.tmp.{}", name, ::getpid());
+    staged.emplace_back(tmp, target);
+    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
+    o << content;
+    o.close();
+    if (!o) {
+      discard();
+      throw std::runtime_error(fmt::format("{}: cannot write (disk full or read-only?); nothing written", target.string()));
+    }
+  }
+  std::vector<std::string> written;
+  for (const auto& [tmp, target] : staged) {
+    if (fs::is_directory(target, ec)) {
+      discard();
+      throw std::runtime_error(fmt::format("{}: is a folder; nothing written", target.string()));
+    }
+  }
+  for (const auto& [tmp, target] : staged) {
+    fs::rename(tmp, target, ec);
+    if (ec) {
+      discard();
+      throw std::runtime_error(fmt::format("{}: cannot rename into place: {}", target.string(), ec.message()));
+    }
+    written.push_back(target.string());
+  }
+  return written;
+}
+
+}  // namespace
+
+void add_report(CLI::App& app, int& exit_code) {
+  struct Args {
+    std::string db, out;
+  };
+  auto a = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand("report", "Write the report of a results database into a folder: episodes.csv, "
+                                           "tasks.csv, coverage.csv");
+  cmd->add_option("db", a->db, "Results database")->required();
+  cmd->add_option("--out", a->out, "Output folder (created if missing)")->required();
+  cmd->callback([a, &exit_code] {
+    const auto db = store::ResultStore::open_read_only(a->db);
+    // Everything is computed before anything is written.
+    auto files = report::csv_files(db);
+    for (const auto& path : write_all(a->out, files)) std::printf("%s\n", path.c_str());
+    exit_code = 0;
+  });
+}
+
+}  // namespace deixis::app
