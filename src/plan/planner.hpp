@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "common/angles.hpp"
 #include "geometry/free_space.hpp"
 #include "sim/episode.hpp"
 
@@ -31,7 +32,7 @@ struct Bounds {
   int max_expansions = 400;     // search states expanded per pair
   int max_candidates = 24;      // commands tried per state (nearest landmarks first)
   double quantum_xy = 0.25;     // m, pose quantization for deduplication and the edge cache
-  double quantum_heading = 0.2618;  // rad (15 degrees)
+  double quantum_heading = deg2rad(15);  // rad
 };
 
 struct Plan {

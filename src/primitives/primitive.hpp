@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/angles.hpp"
 #include "control/tracker.hpp"
 
 namespace deixis::primitives {
@@ -19,7 +20,7 @@ struct Params {
   double stop_distance = 1.0;  // m: approach ends this close to its target
   double clearance = 1.0;      // m: lateral distance kept when passing a landmark
   double overshoot = 1.0;      // m: go_between drives this far past the midpoint
-  double tolerance = 0.0873;   // rad: face ends when the target is this close to straight ahead
+  double tolerance = deg2rad(5);  // rad: face ends when the target is this close to straight ahead
   double timeout = 60.0;       // s: the command's budget of simulated time
 };
 

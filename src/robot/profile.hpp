@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "common/angles.hpp"
+
 namespace deixis::robot {
 
 struct Joint {
@@ -18,14 +20,14 @@ enum class JointModel { first_order, critically_damped };
 enum class SonarModel { exact, corners };
 
 struct Camera {
-  double fov = 1.3963;       // rad, full horizontal field of view
+  double fov = deg2rad(80);  // rad, full horizontal field of view
   int pixels = 512;          // horizontal resolution
   double pixel_noise = 0.5;  // pixels, std dev of the target's image position
 };
 
 struct Sonar {
   int count = 24;             // sensors evenly spaced around the base, the first facing forward
-  double cone = 0.5236;       // rad, full cone width of each sensor
+  double cone = deg2rad(30);  // rad, full cone width of each sensor
   double max_range = 6.0;     // m, readings beyond are reported as max_range
   double min_range = 0.05;    // m
   double noise = 0.02;        // m, std dev of each reading
@@ -37,7 +39,7 @@ struct Mediator {
   double lookahead = 1.0;        // s: ... plus the distance covered in this time at the current speed
   double side_distance = 0.45;   // m: readings below this block neighbouring directions too
   double speed_gain = 1.0;       // 1/s: speed <= gain * (nearest obstacle ahead - radius)
-  double steering_step = 0.5236; // rad, the paper's 30 degree sonar resolution
+  double steering_step = deg2rad(30); // rad, the paper's 30 degree sonar resolution
   double min_speed = 0.05;       // m/s, creeping speed when turning hard or close to walls
   double target_gain = 2.0;      // 1/s: speed <= gain * (target range - stop distance)
 };
