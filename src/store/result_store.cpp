@@ -1,5 +1,6 @@
 #include "store/result_store.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -412,10 +413,13 @@ void create_file(const std::string& path, const ExperimentMeta& m) {
   const int rc = sqlite3_open_v2(path.c_str(), &im->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
   if (rc != SQLITE_OK) detail::fail(im->db, rc, path, "creating the database");
   sqlite3_extended_result_codes(im->db, 1);
+  // A private temporary file until linked into place: no journal or syncs
+  // while building it; one fsync at the end (sync_file).
+  im->exec("PRAGMA journal_mode = MEMORY; PRAGMA synchronous = OFF", "creating the database");
+  im->exec("BEGIN IMMEDIATE", "creating the database");
   const std::string pragmas = fmt::format("PRAGMA application_id = {}; PRAGMA user_version = {};",
                                           detail::kApplicationId, detail::kSchemaVersion);
   im->exec(pragmas.c_str(), "creating the database");
-  im->exec("BEGIN IMMEDIATE", "creating the database");
   im->exec(kSchema, "creating the database");
   for (const auto& [k, v] : {std::pair<const char*, std::string>{"format", "deixis results"},
                              {"schema_version", std::to_string(detail::kSchemaVersion)},
@@ -430,6 +434,11 @@ void create_file(const std::string& path, const ExperimentMeta& m) {
                  "updated_utc) VALUES (1, ?1, ?2, ?3, ?4, ?5, ?6, ?7)");
   im->exec("COMMIT", "creating the database");
   im->exec("PRAGMA journal_mode = WAL", "creating the database");
+  im.reset();  // closes: checkpoints and removes the WAL
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  const bool synced = fd >= 0 && ::fsync(fd) == 0;
+  if (fd >= 0) ::close(fd);
+  if (!synced) throw StoreError(fmt::format("{}: cannot flush the new database to disk: {}", path, std::strerror(errno)));
 }
 
 // Puts a freshly built temporary file at `path` without ever replacing a file
