@@ -68,9 +68,22 @@ int SonarRing::bin_of(double a) const {
 }
 
 void SonarRing::sensors_covering(double a, int& first, int& n) const {
-  const int b = bin_of(wrap_2pi(a));
-  first = bin_first_sensor_[b];
-  n = bin_sensor_count_[b];
+  // Closed cones, decided per sensor rather than by the bins: a direction on
+  // a cone edge belongs to every sensor meeting there whatever the rounding.
+  // (Steering candidates k * 30 deg off a target straight ahead fall exactly
+  // on the edges of 24 x 30 deg cones; the bin lookup gave 2 of the 3 sensors
+  // there, chosen by the last bit of the angle.)
+  const int N = cfg_.count;
+  const double h = std::min(cfg_.cone, kTwoPi) / 2 + 1e-9;
+  first = 0;
+  n = 0;
+  int any = -1;
+  for (int i = 0; i < N && any < 0; ++i)
+    if (in_cone(a, sensor_angle_[i], h)) any = i;
+  if (any < 0) return;
+  first = any;
+  while (n < N && in_cone(a, sensor_angle_[(first - 1 + N) % N], h) && (first - 1 + N) % N != any) first = (first - 1 + N) % N;
+  while (n < N && in_cone(a, sensor_angle_[(first + n) % N], h)) ++n;
 }
 
 void SonarRing::scan(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const {

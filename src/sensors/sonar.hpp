@@ -34,7 +34,7 @@ class SonarRing {
   void scan(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
   // Adds Gaussian noise and clips to [min_range, max_range].
   void add_noise(SonarScan& s, Rng& rng) const;
-  // Sensors whose cone contains direction a (rad, robot frame): first index and how many (circular).
+  // Sensors whose closed cone contains direction a (rad, robot frame): first index and how many (circular).
   void sensors_covering(double a, int& first, int& n) const;
 
  private:
