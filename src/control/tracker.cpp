@@ -39,20 +39,20 @@ TrackerOutput Tracker::update(const robot::RobotProfile& p, const HeadAngles& no
         converged = range <= p.tracking_range;
       }
     }
-    if (converged) {
-      est_.bearing = std::atan2(ty, tx);
-      est_.range = range;
-    } else {
-      est_.bearing = wrap_pi(0.5 * (dl + dr));  // parallel rays: far away, straight along the mean gaze
-      est_.range = p.tracking_range;
-    }
+    est_.range = converged ? range : p.tracking_range;  // parallel rays: far away
+    // The direction comes from the joint angles, as in the paper ("measured
+    // from the pan of the robot head"): the gaze of the verged cameras. The
+    // images drive only the camera loops, so the base follows the head and
+    // the joint rates' ordering decides whether the loops settle smoothly
+    // (docs/stability.md). Steering on the image rays instead would bypass
+    // the head and hide the paper's stability finding.
+    est_.bearing = wrap_pi(now.head + 0.5 * (now.cam_left + now.cam_right));
     est_.unseen_for = 0;
     est_.valid = true;
     seen_once_ = true;
   } else if (left.seen || right.seen) {
-    // One image: bearing from that camera, range held.
-    est_.bearing = left.seen ? wrap_pi(now.head + now.cam_left + left.offset)
-                             : wrap_pi(now.head + now.cam_right + right.offset);
+    // One image: the direction that camera gazes in, range held.
+    est_.bearing = wrap_pi(now.head + (left.seen ? now.cam_left : now.cam_right));
     est_.unseen_for = 0;
     seen_once_ = true;
   } else {

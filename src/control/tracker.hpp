@@ -11,7 +11,7 @@ namespace deixis::control {
 
 struct TargetEstimate {
   bool valid = false;     // false until the target has been seen once
-  double bearing = 0;     // rad, relative to the base heading (CCW positive)
+  double bearing = 0;     // rad, relative to the base heading (CCW positive): the gaze of the verged cameras
   double range = 0;       // m, from vergence; tracking_range when the rays do not converge
   double unseen_for = 0;  // s since both cameras last saw it
 };
