@@ -35,13 +35,21 @@ std::vector<std::string> names_in(const std::string& dir) {
   return out;
 }
 
+// The CSV files are there and no temporary is left (other files, e.g. index.html, may be too).
+void expect_report_files(const std::string& dir) {
+  const auto names = names_in(dir);
+  for (const char* f : {"coverage.csv", "episodes.csv", "tasks.csv"})
+    EXPECT_NE(std::find(names.begin(), names.end(), f), names.end()) << f;
+  for (const auto& n : names) EXPECT_NE(n.front(), '.') << n;
+}
+
 TEST(ReportCsv, WritesTheTablesAndPrintsTheirPaths) {
   const auto dir = temp_dir("report-app");
   const auto db = db_with(dir + "/r.db", some_tasks());
   const auto out = dir + "/reports/today";  // created, parents too
   const auto r = run_deixis({"report", db, "--out", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(names_in(out), (std::vector<std::string>{"coverage.csv", "episodes.csv", "tasks.csv"}));
+  expect_report_files(out);
   for (const char* f : {"episodes.csv", "coverage.csv", "tasks.csv"})
     EXPECT_NE(r.out.find(out + "/" + f + "\n"), std::string::npos) << r.out;
   const auto episodes = read_file(out + "/episodes.csv");
@@ -85,7 +93,7 @@ TEST(ReportCsv, FailuresLeaveNoPartialReport) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("missing.db: no such file"), std::string::npos) << r.err;
   EXPECT_EQ(read_file(dir + "/old/episodes.csv"), before);
-  EXPECT_EQ(names_in(dir + "/old"), (std::vector<std::string>{"coverage.csv", "episodes.csv", "tasks.csv"}));
+  expect_report_files(dir + "/old");
   // Usage.
   EXPECT_EQ(run_deixis({"report", db}).exit_code, 2);
 }
