@@ -76,10 +76,11 @@ deixis_module(experiment DEPS deixis_plan nlohmann_json::nlohmann_json)
 deixis_module(load DEPS deixis_experiment PRIVATE_DEPS yaml-cpp)
 deixis_module(store DEPS deixis_common nlohmann_json::nlohmann_json PRIVATE_DEPS SQLite::SQLite3)
 deixis_module(run DEPS deixis_load deixis_store TBB::tbb)
+deixis_module(perf DEPS deixis_run)
 deixis_module(report DEPS deixis_store deixis_load deixis_render nlohmann_json::nlohmann_json)
 
 add_library(deixis_core INTERFACE)
-target_link_libraries(deixis_core INTERFACE deixis_report deixis_run)
+target_link_libraries(deixis_core INTERFACE deixis_report deixis_run deixis_perf)
 
 add_subdirectory(app)
 
