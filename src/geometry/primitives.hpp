@@ -31,6 +31,34 @@ inline bool segments_cross(double p0x, double p0y, double p1x, double p1y, const
   return (d3 > 0) != (d4 > 0) && d3 != 0 && d4 != 0;
 }
 
+// Which sides a wall blocks a sight line p0p1 on: bit 1 when it crosses the
+// line moved infinitesimally to its left, bit 2 to its right (symbolic
+// perturbation; 3 = a proper crossing). A line is blocked when both sides are
+// (by one wall or by two): grazing a corner or running along a face blocks
+// one side only, while passing through a solid corner to corner, or through
+// a zero-width gap between two walls, blocks both.
+inline int sight_blocked_sides(double p0x, double p0y, double p1x, double p1y, const Segment& q) {
+  const double rx = p1x - p0x, ry = p1y - p0y;
+  const double d1 = cross(rx, ry, q.ax - p0x, q.ay - p0y);
+  const double d2 = cross(rx, ry, q.bx - p0x, q.by - p0y);
+  if ((d1 > 0 && d2 > 0) || (d1 < 0 && d2 < 0)) return 0;  // the wall is wholly on one side
+  // Moving the line left turns a 0 into < 0, moving it right into > 0.
+  const bool left = (d1 > 0) != (d2 > 0);
+  const bool right = (d1 >= 0) != (d2 >= 0);
+  if (!left && !right) return 0;  // collinear
+  const double sx = q.bx - q.ax, sy = q.by - q.ay;
+  const double d3 = cross(sx, sy, p0x - q.ax, p0y - q.ay);
+  const double d4 = cross(sx, sy, p1x - q.ax, p1y - q.ay);
+  // Moving the line left moves an end lying on the wall's line to this side of it.
+  const double e = sx * rx + sy * ry;
+  const int el = (e > 0) - (e < 0);
+  const int s3 = (d3 > 0) - (d3 < 0), s4 = (d4 > 0) - (d4 < 0);
+  int out = 0;
+  if (left && (s3 ? s3 : el) * (s4 ? s4 : el) < 0) out |= 1;
+  if (right && (s3 ? s3 : -el) * (s4 ? s4 : -el) < 0) out |= 2;
+  return out;
+}
+
 // True when the closed segments touch or cross (any common point).
 bool segments_intersect(const Segment& p, const Segment& q);
 

@@ -17,7 +17,7 @@ WallIndex::WallIndex(std::vector<Segment> walls, double cell_size) : walls_(std:
   if (cell_size <= 0) {
     // About two walls per cell on average, never so fine that the grid explodes.
     cell_size = std::sqrt(2.0 * w * hgt / static_cast<double>(walls_.size()));
-    cell_size = std::clamp(cell_size, 0.05, std::max(w, hgt));
+    cell_size = std::clamp(cell_size, 0.05, std::max({w, hgt, 0.05}));  // lo <= hi, even for a tiny field
   }
   h_ = cell_size;
   while ((w / h_ + 1) * (hgt / h_ + 1) > 4.0e6) h_ *= 2;
@@ -56,10 +56,11 @@ bool WallIndex::segment_clear(double ax, double ay, double bx, double by) const 
   const double tdy = sj != 0 ? h_ / std::abs(dy) : inf;
   double tx = si > 0 ? ((x0_ + (i + 1) * h_) - ax) / dx : (si < 0 ? ((x0_ + i * h_) - ax) / dx : inf);
   double ty = sj > 0 ? ((y0_ + (j + 1) * h_) - ay) / dy : (sj < 0 ? ((y0_ + j * h_) - ay) / dy : inf);
+  int sides = 0;  // sight_blocked_sides, accumulated over the walls met
   for (int guard = 0; guard < nx_ + ny_ + 4; ++guard) {
     const std::uint32_t c = static_cast<std::uint32_t>(j * nx_ + i);
     for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
-      if (segments_cross(ax, ay, bx, by, cell_walls_[k])) return false;
+      if ((sides |= sight_blocked_sides(ax, ay, bx, by, cell_walls_[k])) == 3) return false;
     if (i == iend && j == jend) break;
     if (tx < ty) {
       if (tx > 1.0) break;
@@ -119,8 +120,9 @@ double WallIndex::capsule_clearance(double ax, double ay, double bx, double by, 
 }
 
 bool WallIndex::naive_segment_clear(double ax, double ay, double bx, double by) const {
+  int sides = 0;
   for (const auto& s : walls_)
-    if (segments_cross(ax, ay, bx, by, s)) return false;
+    if ((sides |= sight_blocked_sides(ax, ay, bx, by, s)) == 3) return false;
   return true;
 }
 

@@ -28,8 +28,10 @@ class WallIndex {
   int cells_y() const { return ny_; }
   Box bounds() const { return {x0_, y0_, x0_ + nx_ * h_, y0_ + ny_ * h_}; }
 
-  // Line of sight: true when no wall properly crosses the segment (grazing a
-  // corner or running along a face does not block).
+  // Line of sight: true unless walls block the segment on both sides (see
+  // sight_blocked_sides): a wall crossing it properly blocks; grazing a corner
+  // or running along a face does not; passing through a solid corner to
+  // corner, or through a zero-width gap where two walls meet, does.
   bool segment_clear(double ax, double ay, double bx, double by) const;
 
   // Distance from a point to the nearest wall, or +inf if none within max_range.
