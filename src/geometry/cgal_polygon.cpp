@@ -73,24 +73,29 @@ bool ring_inside(const Ring& outer, const Ring& inner) {
     for (size_t j = 0; j < no; ++j) {
       const cgal::Seg b(po[j], po[(j + 1) % no]);
       if (!CGAL::do_intersect(a, b)) continue;
-      // Touching the wall is allowed (a cupboard against it); crossing is not.
+      // Cut edge a wherever it meets wall b: at a proper crossing, else at the
+      // ends of b lying on a (the only other common points).
       const auto o1 = CGAL::orientation(b.source(), b.target(), a.source());
       const auto o2 = CGAL::orientation(b.source(), b.target(), a.target());
       const auto o3 = CGAL::orientation(a.source(), a.target(), b.source());
       const auto o4 = CGAL::orientation(a.source(), a.target(), b.target());
       if (o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR &&
-          o1 != o2 && o3 != o4)
-        return false;
-      // Without a proper crossing, every common point inside edge a is an end
-      // of wall b: cut a there.
+          o1 != o2 && o3 != o4) {
+        const double bx = b.target().x() - b.source().x(), by = b.target().y() - b.source().y();
+        const double ex = b.source().x() - a.source().x(), ey = b.source().y() - a.source().y();
+        cuts.push_back((ex * by - ey * bx) / (dx * by - dy * bx));
+        continue;
+      }
       for (const auto& q : {b.source(), b.target()})
         if (a.has_on(q))
           cuts.push_back(((q.x() - a.source().x()) * dx + (q.y() - a.source().y()) * dy) / len2);
     }
-    // Between cuts a piece of the edge touches no wall, so it is wholly inside,
-    // outside or on a wall: its midpoint decides. (Testing only the whole
-    // edge's midpoint misses an edge leaving and re-entering through two
-    // boundary vertices.)
+    // Between cuts a piece of the edge meets no wall, so it is wholly inside,
+    // outside or on a wall: its midpoint decides. Touching a wall is allowed
+    // (a cupboard against it); a piece outside is not. (Testing only the whole
+    // edge's midpoint missed an edge leaving and re-entering through two
+    // boundary vertices; rejecting every proper crossing outright rejected an
+    // obstacle against a slanted wall whose rounded vertices cross it by 1e-16.)
     std::sort(cuts.begin(), cuts.end());
     for (size_t k = 0; k + 1 < cuts.size(); ++k) {
       if (cuts[k + 1] - cuts[k] < 1e-12) continue;
