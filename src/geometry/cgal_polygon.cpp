@@ -83,7 +83,8 @@ bool ring_inside(const Ring& outer, const Ring& inner) {
           o1 != o2 && o3 != o4) {
         const double bx = b.target().x() - b.source().x(), by = b.target().y() - b.source().y();
         const double ex = b.source().x() - a.source().x(), ey = b.source().y() - a.source().y();
-        cuts.push_back((ex * by - ey * bx) / (dx * by - dy * bx));
+        // Clamped: for an edge nearly along the wall the division is ill-conditioned.
+        cuts.push_back(std::clamp((ex * by - ey * bx) / (dx * by - dy * bx), 0.0, 1.0));
         continue;
       }
       for (const auto& q : {b.source(), b.target()})

@@ -149,6 +149,20 @@ TEST(RingInside, SlantedWallContactSurvivesRounding) {
   const Vec2 n(-0.7, -1.0);  // inward normal direction
   EXPECT_TRUE(ring_inside(room, {a, b, b + 0.5 * n, a + 0.5 * n}));
   EXPECT_TRUE(ring_inside(room, {a + 0.5 * n, b + 0.5 * n, b, a}));
+  // Many placements along the wall: rounding puts some vertices a hair outside
+  // and some edges across the wall by 1e-16; none may be rejected for it.
+  int accepted = 0, total = 0;
+  for (int i = 1; i < 40; ++i)
+    for (int j = i + 1; j < 40; j += 3) {
+      const double u0 = i / 41.0, u1 = j / 41.0;
+      const Vec2 p(10 * (1 - u0), 7 * u0), q(10 * (1 - u1), 7 * u1);
+      const Vec2 m = 0.2 * n.normalized();
+      accepted += ring_inside(room, {p, q, q + m, p + m});
+      ++total;
+    }
+  EXPECT_EQ(accepted, total);
+  // But a genuine crossing of the slanted wall is still rejected.
+  EXPECT_FALSE(ring_inside(room, {a - 0.01 * n, b - 0.01 * n, b + 0.5 * n, a + 0.5 * n}));
 }
 
 }  // namespace
