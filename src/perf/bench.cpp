@@ -9,11 +9,17 @@
 #include <fstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 
 #include "common/rng.hpp"
 #include "geometry/polygon.hpp"
+#include "common/version.hpp"
+#include "experiment/tasks.hpp"
 #include "load/environment_file.hpp"
+#include "load/experiment_file.hpp"
+#include "run/runner.hpp"
 #include "load/robot_file.hpp"
 #include "load/primitives_file.hpp"
 #include "sensors/camera.hpp"
@@ -193,6 +199,40 @@ BenchResult run_bench(const BenchOptions& opt) {
       secs += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     out.values["steps_per_s_catalog"] = secs > 0 ? steps / secs : 0;
+  }
+
+  // The runner's parallel efficiency T1 / (2 T2) on a fixed sweep, into throw-away databases.
+  if (opt.parallel && std::thread::hardware_concurrency() >= 2 && std::filesystem::exists(opt.parallel_experiment)) {
+    const auto spec = load::load_experiment(opt.parallel_experiment);
+    const auto points = experiment::sweep_points(spec);
+    const auto tasks = experiment::expand(spec, points);
+    auto timed = [&](int threads) {
+      std::vector<double> walls;
+      for (int r = 0; r < std::max(1, opt.repetitions / 2); ++r) {
+        const auto dir = std::filesystem::temp_directory_path() / fmt::format("deixis-bench-{}-{}", ::getpid(), threads);
+        std::filesystem::create_directories(dir);
+        store::ExperimentMeta meta;
+        meta.name = spec.name;
+        meta.config_json = experiment::config_json(spec);
+        meta.code_version = code_version();
+        meta.host = host_name();
+        {
+          auto db = store::ResultStore::open((dir / "bench.db").string(), meta, true);
+          run::Executor ex(spec, points);
+          ex.expect(tasks);
+          run::RunOptions ro;
+          ro.threads = threads;
+          walls.push_back(run::run_tasks(spec, points, tasks, tasks.size(), ex, db, ro).wall_s);
+        }
+        std::filesystem::remove_all(dir);
+      }
+      return median(walls);
+    };
+    log(fmt::format("parallel efficiency: {} tasks of {}", tasks.size(), opt.parallel_experiment));
+    const double t1 = timed(1), t2 = timed(2);
+    out.values["parallel_t1_s"] = t1;
+    out.values["parallel_t2_s"] = t2;
+    out.values["parallel_efficiency_2"] = t2 > 0 ? t1 / (2 * t2) : 0;
   }
 
   // Was anything else running? Compare our CPU time to the wall time, and the load average.

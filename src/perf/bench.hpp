@@ -17,6 +17,7 @@ struct BenchOptions {
   std::string catalog_dir = "catalog";
   std::string environments_glob_dir = "environments";
   bool parallel = true;            // measure the runner's parallel efficiency
+  std::string parallel_experiment = "experiments/bench.yaml";  // the fixed sweep it runs at 1 and 2 threads
   std::function<void(const std::string&)> log;  // progress lines (may be empty)
 };
 
