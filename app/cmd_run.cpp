@@ -1,0 +1,215 @@
+// deixis run: an experiment's tasks (or one shard of them), in parallel, into a results database.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "app/output.hpp"
+#include "common/version.hpp"
+#include "experiment/overrides.hpp"
+#include "experiment/tasks.hpp"
+#include "load/experiment_file.hpp"
+#include "report/csv_report.hpp"
+#include "run/executor.hpp"
+#include "run/runner.hpp"
+#include "store/result_store.hpp"
+
+namespace deixis::app {
+
+namespace {
+
+struct RunArgs {
+  std::string experiment, db, shard, progress = "auto", summary_json, catalog_dir = "catalog";
+  std::vector<std::string> params;
+  int threads = 0, max_attempts = 3;
+  bool force = false;
+};
+
+std::atomic<int> g_stop{0};
+extern "C" void on_stop_signal(int sig) { g_stop.store(sig); }
+
+// First SIGINT/SIGTERM: finish the tasks in flight, save, exit; a second one kills at once.
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string pct(double v) { return v == v ? fmt::format("{:.1f}%", 100 * v) : "-"; }
+
+void print_table(const store::ResultStore& db) {
+  const auto rows = report::coverage_rows(db);
+  bool swept = false;
+  std::size_t w_env = 11, w_set = 13, w_pt = 11;
+  for (const auto& r : rows) {
+    swept = swept || r.sweep_point != "{}";
+    w_env = std::max(w_env, r.environment.size());
+    w_set = std::max(w_set, r.primitive_set.size());
+    w_pt = std::max(w_pt, r.sweep_point.size());
+  }
+  std::string head = fmt::format("{:<{}}  {:<{}}  ", "environment", w_env, "primitive_set", w_set);
+  if (swept) head += fmt::format("{:<{}}  ", "sweep_point", w_pt);
+  std::printf("%s%6s  %9s  %8s  %8s\n", head.c_str(), "pairs", "reachable", "success", "coverage");
+  for (const auto& r : rows) {
+    std::string line = fmt::format("{:<{}}  {:<{}}  ", r.environment, w_env, r.primitive_set, w_set);
+    if (swept) line += fmt::format("{:<{}}  ", r.sweep_point, w_pt);
+    std::printf("%s%6d  %9d  %8s  %8s\n", line.c_str(), r.pairs, r.reachable_pairs, pct(r.success_rate).c_str(),
+                pct(r.coverage).c_str());
+  }
+}
+
+int run_experiment(const RunArgs& a) {
+  load::ExperimentOptions lo;
+  lo.catalog_dir = a.catalog_dir;
+  for (const auto& p : a.params) lo.params.push_back(experiment::parse_assignment(p));
+  const auto spec = load::load_experiment(a.experiment, lo);  // InputError: exit 1, nothing written
+
+  const run::Shard shard = a.shard.empty() ? run::shard_from_environment([](const char* k) { return std::getenv(k); })
+                                           : run::parse_shard(a.shard);
+  const auto points = experiment::sweep_points(spec);
+  const auto all = experiment::expand(spec, points);
+  std::vector<experiment::Task> tasks;
+  for (const auto& t : all)
+    if (experiment::in_shard(t, shard.index, shard.count)) tasks.push_back(t);
+
+  std::string db_path = a.db;
+  if (db_path.empty()) {
+    std::filesystem::create_directories("results");  // git-ignored
+    db_path = shard.count > 1 ? fmt::format("results/{}.shard-{}.db", spec.name, shard.index)
+                              : fmt::format("results/{}.db", spec.name);
+  }
+  store::ExperimentMeta meta;
+  meta.name = spec.name;
+  meta.config_json = experiment::config_json(spec);
+  store::ResultStore db = [&] {
+    try {
+      return store::ResultStore::open(db_path, meta, a.force);
+    } catch (const store::ExperimentMismatch& e) {
+      throw std::runtime_error(fmt::format("{}\n(run with --force to discard its results and start over, or use another --db)", e.what()));
+    }
+  }();
+  for (const auto& env : spec.environments) db.put_environment(env.name, env.file_hash, read_text(env.source_file));
+
+  run::RunOptions ro;
+  ro.threads = a.threads;
+  ro.max_attempts = a.max_attempts;
+  ro.progress = run::parse_progress_mode(a.progress);
+  nlohmann::json details{{"experiment_file", spec.source_file},
+                         {"experiment_hash", spec.file_hash},
+                         {"shard", fmt::format("{}/{}", shard.index, shard.count)},
+                         {"shard_source", shard.source},
+                         {"threads", a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency())},
+                         {"params", a.params},
+                         {"max_attempts", a.max_attempts},
+                         {"pid", static_cast<long>(getpid())}};
+  db.begin_run(details.dump());
+  install_stop_handlers();
+
+  run::Executor executor(spec, points);
+  run::RunSummary sum;
+  try {
+    sum = run::run_tasks(spec, points, tasks, all.size(), executor, db, ro, &g_stop);
+  } catch (...) {
+    try {
+      db.end_run("failed");
+    } catch (...) {
+    }
+    throw;
+  }
+  const int sig = g_stop.load();
+  db.end_run(sum.interrupted ? "interrupted" : "finished");
+
+  if (!a.summary_json.empty()) {
+    const double steps_per_s = sum.wall_s > 0 ? sum.sim_steps / sum.wall_s : 0;
+    nlohmann::json j{{"experiment", spec.name},
+                     {"db", db_path},
+                     {"shard", fmt::format("{}/{}", shard.index, shard.count)},
+                     {"threads", sum.threads},
+                     {"tasks", sum.ran},
+                     {"tasks_total", sum.tasks_total},
+                     {"tasks_shard", sum.tasks_shard},
+                     {"tasks_skipped", sum.skipped},
+                     {"tasks_done", sum.done},
+                     {"tasks_failed", sum.failed},
+                     {"tasks_crashed", sum.crashed},
+                     {"tasks_unstarted", sum.unstarted},
+                     {"episodes", sum.episodes},
+                     {"sim_steps", sum.sim_steps},
+                     {"planning_steps", sum.planning_steps},
+                     {"execution_steps", sum.execution_steps},
+                     {"wall_s", sum.wall_s},
+                     {"steps_per_s", steps_per_s},
+                     {"planning_s", sum.planning_s},
+                     {"execution_s", sum.execution_s},
+                     {"storage_s", sum.storage_s},
+                     {"interrupted", sum.interrupted}};
+    write_file_atomic(a.summary_json, j.dump(2) + "\n");
+  }
+
+  std::printf("%s: %zu of %zu tasks in shard %d/%d; this run: %zu done, %zu failed, %zu crashed, %zu skipped "
+              "(already stored); %zu episodes, %llu steps in %.1f s (%.0f steps/s, %d threads)\n",
+              spec.name.c_str(), sum.tasks_shard, sum.tasks_total, shard.index, shard.count, sum.done, sum.failed,
+              sum.crashed, sum.skipped, sum.episodes, static_cast<unsigned long long>(sum.sim_steps), sum.wall_s,
+              sum.wall_s > 0 ? sum.sim_steps / sum.wall_s : 0.0, sum.threads);
+  if (sum.interrupted) {
+    std::fprintf(stderr,
+                 "deixis run: interrupted%s: %zu tasks not run; the same command resumes where this run stopped\n",
+                 sig ? fmt::format(" by signal {}", sig).c_str() : "", sum.unstarted);
+    std::printf("results: %s\n", db_path.c_str());
+    std::fflush(stdout);
+    return sig ? 128 + sig : 1;
+  }
+  print_table(db);
+  std::printf("results: %s\n", db_path.c_str());
+  return 0;
+}
+
+}  // namespace
+
+void add_run(CLI::App& app, int& exit_code) {
+  auto a = std::make_shared<RunArgs>();
+  auto* cmd = app.add_subcommand("run", "Run an experiment (or one shard of it) into a results database");
+  cmd->add_option("experiment", a->experiment, "Experiment YAML file (experiments/NAME.yaml)")->required();
+  cmd->add_option("--db", a->db, "Results database (default results/<experiment>.db; results/<experiment>.shard-K.db for a shard)");
+  cmd->add_option("--threads", a->threads, "Compute threads (default: all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--shard", a->shard,
+                  "Run shard K of N (K/N, 0-based); default from SLURM_ARRAY_TASK_ID/COUNT, OMPI_COMM_WORLD_RANK/SIZE "
+                  "or JOB_COMPLETION_INDEX/DEIXIS_SHARD_COUNT");
+  cmd->add_option("--param", a->params, "Fixed override KEY=VALUE, e.g. robot.joints.head_pan.rate=5 (repeatable)");
+  cmd->add_flag("--force", a->force, "Discard the results of a database made by a different experiment definition");
+  cmd->add_option("--progress", a->progress, "Progress display")
+      ->check(CLI::IsMember({"auto", "bar", "log", "none"}))
+      ->capture_default_str();
+  cmd->add_option("--summary-json", a->summary_json, "Write run statistics (tasks, episodes, sim_steps, wall_s, steps_per_s, ...) here");
+  cmd->add_option("--max-attempts", a->max_attempts,
+                  "Runs that may die while running a task before it is recorded as crashed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/)")->capture_default_str();
+  cmd->callback([a, &exit_code] { exit_code = run_experiment(*a); });
+}
+
+}  // namespace deixis::app

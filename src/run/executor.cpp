@@ -1,0 +1,240 @@
+#include "run/executor.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cstdlib>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "common/angles.hpp"
+#include "geometry/free_space.hpp"
+#include "geometry/spl.hpp"
+#include "plan/planner.hpp"
+#include "sim/episode.hpp"
+#include "world/world.hpp"
+
+namespace deixis::run {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+constexpr std::size_t kMaxTraceSamples = 3000;  // per stored trace: every k-th control period beyond this
+
+std::string commands_json(const std::vector<sim::Command>& cmds) {
+  auto j = nlohmann::json::array();
+  for (const auto& c : cmds) {
+    nlohmann::json o{{"primitive", c.primitive}, {"landmark", c.landmarks.empty() ? "" : c.landmarks.front()}};
+    if (c.landmarks.size() > 1) o["landmarks"] = c.landmarks;
+    j.push_back(o);
+  }
+  return j.dump();
+}
+
+std::vector<store::TracePoint> trace_points(const std::vector<sim::TraceRow>& rows) {
+  const std::size_t stride = rows.size() <= kMaxTraceSamples ? 1 : (rows.size() + kMaxTraceSamples - 1) / kMaxTraceSamples;
+  std::vector<store::TracePoint> out;
+  out.reserve(rows.size() / stride + 1);
+  for (std::size_t i = 0; i < rows.size(); i += stride) {
+    const auto& r = rows[i];
+    out.push_back({r.t, r.x, r.y, rad2deg(r.heading), rad2deg(r.head_pan), rad2deg(r.cam_left), rad2deg(r.cam_right),
+                   r.speed, r.command_index});
+  }
+  return out;
+}
+
+bool hook_matches(const std::string& hook, const experiment::Task& t, const world::Environment& env) {
+  return !hook.empty() && (hook == t.id || hook == env.name);
+}
+
+}  // namespace
+
+// Everything one (environment, sweep point) shares. Members reference each
+// other (the simulator holds the world and catalog), so a Group never moves.
+struct Executor::Group {
+  std::mutex mu;
+  bool built = false;
+  std::string build_error;  // non-empty: building failed, every task of the group is an error
+  std::size_t expected = 0, finished = 0;
+
+  std::unique_ptr<world::World> world;
+  robot::RobotProfile profile;
+  primitives::Catalog catalog;
+  std::unique_ptr<sim::Simulator> sim;
+  geo::FreeSpace free_space;
+  std::unique_ptr<plan::EdgeCache> cache;
+  std::unique_ptr<plan::Planner> planner;
+
+  void release() {
+    planner.reset();
+    cache.reset();
+    free_space = geo::FreeSpace();
+    sim.reset();
+    world.reset();
+    built = false;
+  }
+};
+
+Executor::Executor(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points)
+    : spec_(spec), points_(points) {
+  groups_.resize(spec.environments.size() * points.size());
+  for (auto& g : groups_) g = std::make_unique<Group>();
+  if (const char* h = std::getenv("DEIXIS_TEST_THROW_TASK")) throw_hook_ = h;
+  if (const char* h = std::getenv("DEIXIS_TEST_CRASH_TASK")) crash_hook_ = h;
+}
+
+Executor::~Executor() = default;
+
+void Executor::expect(const std::vector<experiment::Task>& tasks) {
+  for (auto& g : groups_) g->expected = 0, g->finished = 0;
+  for (const auto& t : tasks) ++groups_.at(t.env * points_.size() + t.point)->expected;
+}
+
+Executor::Group& Executor::group(const experiment::Task& t) {
+  Group& g = *groups_.at(t.env * points_.size() + t.point);
+  std::lock_guard<std::mutex> lock(g.mu);
+  if (g.built || !g.build_error.empty()) return g;
+  try {
+    const auto& env = spec_.environments.at(t.env);
+    g.profile = spec_.robot_profile;
+    g.catalog = spec_.catalog;
+    experiment::apply_point(points_.at(t.point), g.profile, g.catalog);
+    g.world = std::make_unique<world::World>(env);
+    g.sim = std::make_unique<sim::Simulator>(*g.world, g.profile, g.catalog);
+    std::vector<geo::Ring> rings;
+    for (const auto& o : env.obstacles) rings.push_back(o.polygon);
+    g.free_space = geo::build_free_space(env.boundary, rings, g.profile.radius);
+    g.cache = std::make_unique<plan::EdgeCache>();
+    g.planner = std::make_unique<plan::Planner>(*g.sim, g.free_space, spec_.planner, g.cache.get());
+    g.built = true;
+  } catch (const std::exception& e) {
+    g.release();
+    g.build_error = fmt::format("setting up environment '{}' failed: {}", spec_.environments.at(t.env).name, e.what());
+  }
+  return g;
+}
+
+store::TaskKey task_key(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points,
+                        const experiment::Task& t) {
+  const auto& env = spec.environments.at(t.env);
+  return {spec.name, env.name, env.file_hash, t.start, t.goal, t.primitive_set, points.at(t.point).json};
+}
+
+store::TaskRecord failed_record(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points,
+                                const experiment::Task& t, store::TaskStatus status, const std::string& message) {
+  store::TaskRecord rec;
+  rec.task_id = t.id;
+  rec.key = task_key(spec, points, t);
+  rec.status = status;
+  rec.error = message;
+  const std::string outcome = status == store::TaskStatus::crashed ? "crashed" : "error";
+  rec.plan = store::PlanInfo{};
+  rec.plan.status = outcome == "crashed" ? "crashed" : "error";
+  rec.plan.detail = message;
+  rec.plan.commands = "[]";
+  for (int rep = 0; rep < spec.repetitions; ++rep) {
+    store::EpisodeRow row;
+    row.repetition = rep;
+    row.seed = experiment::repetition_seed(t.id, rep);
+    row.success = false;
+    row.outcome = outcome;
+    row.detail = message;
+    rec.episodes.push_back(std::move(row));
+  }
+  return rec;
+}
+
+store::TaskRecord Executor::run(const experiment::Task& t) {
+  const auto t0 = Clock::now();
+  store::TaskRecord rec;
+  try {
+    const auto& env = spec_.environments.at(t.env);
+    if (hook_matches(crash_hook_, t, env)) std::abort();  // test hook: a task that kills the process
+    Group& g = group(t);
+    if (!g.build_error.empty()) throw std::runtime_error(g.build_error);
+    if (hook_matches(throw_hook_, t, env))
+      throw std::runtime_error(fmt::format("DEIXIS_TEST_THROW_TASK: task {} throws on purpose", t.id));
+
+    const world::Start* start = env.find_start(t.start);
+    const world::Goal* goal = env.find_goal(t.goal);
+    const auto* set = g.catalog.find_set(t.primitive_set);
+    if (!start || !goal || !set)
+      throw std::logic_error(fmt::format("task {} names an unknown start, goal or set", t.id));
+
+    rec.task_id = t.id;
+    rec.key = task_key(spec_, points_, t);
+
+    const auto tp = Clock::now();
+    const plan::Plan plan = g.planner->plan(*start, *goal, *set);
+    auto& pi = rec.plan;
+    pi.status = plan::to_string(plan.status);
+    pi.detail = plan.detail;
+    pi.commands = commands_json(plan.commands);
+    pi.words = plan.commands.empty() ? "" : plan::plan_in_words(plan.commands, env);
+    pi.n_commands = static_cast<int>(plan.commands.size());
+    pi.reference_length_m = plan.reference_length_m;
+    pi.nominal_path_length_m = plan.nominal_path_length_m;
+    pi.expansions = plan.expansions;
+    pi.sim_steps = plan.sim_steps;
+    pi.cache_hits = plan.cache_hits;
+    pi.cache_misses = plan.cache_misses;
+    pi.plan_wall_s = seconds_since(tp);
+
+    const bool found = plan.status == plan::Status::found;
+    const int n = static_cast<int>(plan.commands.size());
+    for (int rep = 0; rep < spec_.repetitions; ++rep) {
+      store::EpisodeRow row;
+      row.repetition = rep;
+      row.seed = experiment::repetition_seed(t.id, rep);
+      row.reference_length_m = plan.reference_length_m;
+      if (!found) {
+        row.success = false;
+        row.outcome = pi.status;
+        row.detail = plan.detail;
+        row.final_x = start->at.x();
+        row.final_y = start->at.y();
+        rec.episodes.push_back(std::move(row));
+        continue;
+      }
+      sim::Options opt;
+      opt.noise = true;
+      opt.seed = row.seed;
+      opt.trace = rep < spec_.traces;
+      opt.max_steps = spec_.episode.max_steps;
+      opt.max_time = spec_.episode.max_time_s;
+      const auto r = g.sim->run(sim::start_state(*start), plan.commands, opt, goal);
+      row.success = r.outcome == sim::Outcome::reached;
+      row.outcome = std::string(sim::to_string(r.outcome));
+      row.detail = r.detail;
+      row.commands_completed = r.commands_completed;
+      const bool ran_all = r.outcome == sim::Outcome::reached || r.outcome == sim::Outcome::missed_goal;
+      row.commands_issued = ran_all ? n : std::min(n, r.commands_completed + 1);
+      row.path_length_m = r.path_length_m;
+      row.spl = geo::spl(row.success, plan.reference_length_m, r.path_length_m);
+      row.sim_time_s = r.sim_time_s;
+      row.min_clearance_m = r.min_clearance_m;
+      row.steps = r.steps;
+      row.final_x = r.final_state.x;
+      row.final_y = r.final_state.y;
+      if (opt.trace) rec.traces.emplace_back(rep, trace_points(r.trace));
+      rec.episodes.push_back(std::move(row));
+    }
+    rec.status = store::TaskStatus::done;
+  } catch (const std::exception& e) {
+    rec = failed_record(spec_, points_, t, store::TaskStatus::error, e.what());
+  } catch (...) {
+    rec = failed_record(spec_, points_, t, store::TaskStatus::error, "unknown exception");
+  }
+  rec.wall_s = seconds_since(t0);
+
+  // Free a group's shared state once its last expected task is done.
+  Group& g = *groups_.at(t.env * points_.size() + t.point);
+  std::lock_guard<std::mutex> lock(g.mu);
+  if (g.expected > 0 && ++g.finished >= g.expected) g.release();
+  return rec;
+}
+
+}  // namespace deixis::run

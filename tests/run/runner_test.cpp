@@ -1,0 +1,312 @@
+// The executor and the parallel runner against a real results store: errors
+// stay inside their task, stop + resume equals an uninterrupted run, thread
+// counts do not change results, and tasks that kill the process are recorded
+// as crashed after a bounded number of attempts.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "experiment/tasks.hpp"
+#include "load/experiment_file.hpp"
+#include "run/executor.hpp"
+#include "run/runner.hpp"
+#include "store/merge.hpp"
+#include "store/result_store.hpp"
+#include "support/test_paths.hpp"
+
+namespace deixis {
+namespace {
+
+const char* kRoom = R"(name: room
+boundary: [[0, 0], [10, 0], [10, 8], [0, 8]]
+obstacles:
+  - id: box
+    polygon: [[4, 3], [6, 3], [6, 5], [4, 5]]
+landmarks:
+  - {id: exit_sign, label: Exit sign, at: [5, 8], facing: 270}
+  - {id: box_corner, at: [6, 5]}
+  - {id: box_face, at: [4, 4]}
+  - {id: lamp, at: [9.5, 0.5]}
+starts:
+  - {id: door, at: [1, 1], heading: 90}
+  - {id: window, at: [9, 4], heading: 180}
+goals:
+  - {id: corner, at: [8.5, 6.5], radius: 0.75}
+  - {id: desk, at: [1.5, 6.5], radius: 0.75}
+)";
+const char* kHall = R"(name: hall
+boundary: [[0, 0], [12, 0], [12, 4], [0, 4]]
+landmarks:
+  - {id: far_door, at: [12, 2], facing: 180}
+  - {id: poster, at: [6, 4], facing: 270}
+starts:
+  - {id: west, at: [1, 2], heading: 0}
+goals:
+  - {id: east, at: [10.5, 2], radius: 0.75}
+  - {id: middle, at: [6, 2.5], radius: 0.75}
+)";
+
+class RunnerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::temp_dir("runner");
+    std::filesystem::create_directories(dir_ + "/envs");
+    test::write_temp_file(dir_ + "/envs", "room.yaml", kRoom);
+    test::write_temp_file(dir_ + "/envs", "hall.yaml", kHall);
+    load::ExperimentOptions opt;
+    opt.catalog_dir = test::source_path("catalog");
+    opt.environments_dir = dir_ + "/envs";
+    const std::string f = test::write_temp_file(dir_, "exp.yaml",
+                                                "name: unit\nenvironments: [room, hall]\n"
+                                                "primitive_sets: [approach_only, paper]\nrepetitions: 2\nseed: 3\n"
+                                                "planner: {max_commands: 2, max_expansions: 30}\n");
+    auto c = load::check_experiment_file(f, opt);
+    ASSERT_TRUE(c.spec) << join_lines(c.problems);
+    spec_ = *c.spec;
+    points_ = experiment::sweep_points(spec_);
+    tasks_ = experiment::expand(spec_, points_);
+    ASSERT_EQ(tasks_.size(), 12u);
+  }
+  store::ResultStore open(const std::string& name) {
+    store::ExperimentMeta meta;
+    meta.name = spec_.name;
+    meta.config_json = experiment::config_json(spec_);
+    return store::ResultStore::open(dir_ + "/" + name, meta);
+  }
+  run::RunSummary run(store::ResultStore& db, run::TaskRunner& r, int threads, const std::atomic<int>* stop = nullptr,
+                      const std::vector<experiment::Task>* tasks = nullptr) {
+    run::RunOptions o;
+    o.threads = threads;
+    const auto& ts = tasks ? *tasks : tasks_;
+    return run::run_tasks(spec_, points_, ts, ts.size(), r, db, o, stop);
+  }
+  static std::map<std::string, store::TaskRecord> records(const store::ResultStore& db) {
+    std::map<std::string, store::TaskRecord> out;
+    db.for_each_task([&](const store::TaskRecord& r) { out[r.task_id] = r; });
+    return out;
+  }
+  static void expect_same(const store::ResultStore& a, const store::ResultStore& b) {
+    const auto ra = records(a), rb = records(b);
+    ASSERT_EQ(ra.size(), rb.size());
+    for (const auto& [id, r] : ra) {
+      auto it = rb.find(id);
+      ASSERT_NE(it, rb.end()) << id;
+      const auto diff = store::result_difference(r, it->second);
+      EXPECT_FALSE(diff) << id << ": " << diff.value_or("");
+    }
+  }
+  std::string dir_;
+  experiment::Spec spec_;
+  std::vector<experiment::SweepPoint> points_;
+  std::vector<experiment::Task> tasks_;
+};
+
+// Delegates to a real executor; counts and orders calls; may raise the stop flag.
+class Recording : public run::TaskRunner {
+ public:
+  Recording(run::TaskRunner& inner, std::atomic<int>* stop = nullptr, std::size_t stop_after = 0)
+      : inner_(inner), stop_(stop), stop_after_(stop_after) {}
+  store::TaskRecord run(const experiment::Task& t) override {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      calls.push_back(t.id);
+      if (stop_ && calls.size() == stop_after_) stop_->store(15);
+    }
+    return inner_.run(t);
+  }
+  std::vector<std::string> calls;
+
+ private:
+  std::mutex mu_;
+  run::TaskRunner& inner_;
+  std::atomic<int>* stop_;
+  std::size_t stop_after_;
+};
+
+TEST_F(RunnerTest, RunsEveryTaskAndRecordsWhatTheStoreNeeds) {
+  auto db = open("a.db");
+  run::Executor ex(spec_, points_);
+  const auto s = run(db, ex, 2);
+  EXPECT_EQ(s.ran, tasks_.size());
+  EXPECT_EQ(s.done, tasks_.size());
+  EXPECT_EQ(s.episodes, tasks_.size() * 2);
+  EXPECT_GT(s.sim_steps, 0u);
+  EXPECT_FALSE(s.interrupted);
+  const auto recs = records(db);
+  ASSERT_EQ(recs.size(), tasks_.size());
+  int found = 0;
+  for (const auto& [id, r] : recs) {
+    EXPECT_EQ(r.status, store::TaskStatus::done);
+    ASSERT_EQ(r.episodes.size(), 2u);
+    EXPECT_EQ(r.episodes[1].seed, experiment::repetition_seed(id, 1));
+    if (r.plan.status == "found") {
+      ++found;
+      EXPECT_GT(r.plan.n_commands, 0);
+      EXPECT_GT(r.plan.reference_length_m, 0);
+      for (const auto& e : r.episodes) {
+        EXPECT_GT(e.steps, 0u);
+        if (e.success) EXPECT_GT(e.spl, 0);
+        else EXPECT_EQ(e.spl, 0);
+      }
+    } else {
+      for (const auto& e : r.episodes) EXPECT_EQ(e.outcome, r.plan.status);
+    }
+  }
+  EXPECT_GT(found, 0);
+  // A second run finds everything stored and runs nothing.
+  run::Executor ex2(spec_, points_);
+  Recording rec(ex2);
+  const auto again = run(db, rec, 2);
+  EXPECT_EQ(again.skipped, tasks_.size());
+  EXPECT_TRUE(rec.calls.empty());
+}
+
+TEST_F(RunnerTest, ThreadCountDoesNotChangeResults) {
+  auto a = open("t1.db");
+  auto b = open("t2.db");
+  run::Executor e1(spec_, points_), e2(spec_, points_);
+  run(a, e1, 1);
+  run(b, e2, 2);
+  expect_same(a, b);
+}
+
+TEST_F(RunnerTest, StopThenResumeEqualsAnUninterruptedRun) {
+  auto whole = open("whole.db");
+  run::Executor e0(spec_, points_);
+  run(whole, e0, 2);
+
+  auto part = open("part.db");
+  std::atomic<int> stop{0};
+  run::Executor e1(spec_, points_);
+  Recording stopper(e1, &stop, 3);
+  const auto s1 = run(part, stopper, 2, &stop);
+  EXPECT_TRUE(s1.interrupted);
+  EXPECT_GE(s1.ran, 3u);               // the tasks in flight were finished and saved
+  EXPECT_LT(s1.ran, tasks_.size());
+  EXPECT_EQ(s1.ran, stopper.calls.size());  // nothing computed was lost
+  EXPECT_EQ(records(part).size(), s1.ran);
+
+  run::Executor e2(spec_, points_);
+  Recording resumed(e2);
+  const auto s2 = run(part, resumed, 2);
+  EXPECT_FALSE(s2.interrupted);
+  EXPECT_EQ(s2.skipped, s1.ran);
+  EXPECT_EQ(s2.ran + s1.ran, tasks_.size());
+  for (const auto& id : resumed.calls)  // nothing stored was run again
+    EXPECT_EQ(std::count(stopper.calls.begin(), stopper.calls.end(), id), 0) << id;
+  expect_same(whole, part);
+}
+
+TEST_F(RunnerTest, ShardsMergedEqualOneRun) {
+  auto whole = open("whole.db");
+  run::Executor e0(spec_, points_);
+  run(whole, e0, 1);
+  std::vector<std::string> inputs;
+  for (int k = 0; k < 3; ++k) {
+    std::vector<experiment::Task> mine;
+    for (const auto& t : tasks_)
+      if (experiment::in_shard(t, k, 3)) mine.push_back(t);
+    const std::string name = "shard" + std::to_string(k) + ".db";
+    auto db = open(name);
+    run::Executor e(spec_, points_);
+    run(db, e, 2, nullptr, &mine);
+    inputs.push_back(dir_ + "/" + name);
+  }
+  store::merge_databases(dir_ + "/merged.db", inputs);
+  auto merged = store::ResultStore::open_read_only(dir_ + "/merged.db");
+  expect_same(whole, merged);
+}
+
+TEST_F(RunnerTest, ATaskThatThrowsIsAnErrorAndTheOthersFinish) {
+  setenv("DEIXIS_TEST_THROW_TASK", "hall", 1);
+  run::Executor ex(spec_, points_);  // reads the hook now
+  unsetenv("DEIXIS_TEST_THROW_TASK");
+  auto db = open("err.db");
+  const auto s = run(db, ex, 2);
+  EXPECT_EQ(s.failed, 4u);  // hall: 1 start x 2 goals x 2 sets
+  EXPECT_EQ(s.done, 8u);
+  for (const auto& [id, r] : records(db)) {
+    if (r.key.environment == "hall") {
+      EXPECT_EQ(r.status, store::TaskStatus::error);
+      EXPECT_NE(r.error.find("throws on purpose"), std::string::npos) << r.error;
+      ASSERT_EQ(r.episodes.size(), 2u);
+      EXPECT_EQ(r.episodes[0].outcome, "error");
+    } else {
+      EXPECT_EQ(r.status, store::TaskStatus::done);
+    }
+  }
+  // An error is a result: the next run does not retry it.
+  run::Executor ex2(spec_, points_);
+  Recording rec(ex2);
+  EXPECT_EQ(run(db, rec, 2).skipped, tasks_.size());
+}
+
+TEST_F(RunnerTest, TasksThatKeepKillingTheProcessAreRecordedAsCrashed) {
+  auto db = open("crash.db");
+  // What three runs that died inside tasks_[0] (and once inside tasks_[1]) leave behind.
+  for (int i = 0; i < 3; ++i) db.mark_started({tasks_[0].id});
+  db.mark_started({tasks_[1].id});
+  run::Executor ex(spec_, points_);
+  Recording rec(ex);
+  const auto s = run(db, rec, 2);
+  EXPECT_EQ(s.crashed, 1u);
+  EXPECT_EQ(s.done, tasks_.size() - 1);
+  EXPECT_EQ(std::count(rec.calls.begin(), rec.calls.end(), tasks_[0].id), 0);  // not retried
+  ASSERT_FALSE(rec.calls.empty());
+  EXPECT_EQ(rec.calls.front(), tasks_[1].id);  // the suspect first, alone
+  auto crashed = db.task(tasks_[0].id);
+  ASSERT_TRUE(crashed);
+  EXPECT_EQ(crashed->status, store::TaskStatus::crashed);
+  EXPECT_EQ(crashed->attempts, 3);
+  EXPECT_NE(crashed->error.find("died"), std::string::npos);
+  ASSERT_EQ(crashed->episodes.size(), 2u);
+  EXPECT_EQ(crashed->episodes[0].outcome, "crashed");
+  EXPECT_EQ(db.task(tasks_[1].id)->status, store::TaskStatus::done);
+}
+
+TEST(Shard, ParsesKOverN) {
+  const auto s = run::parse_shard("2/4");
+  EXPECT_EQ(s.index, 2);
+  EXPECT_EQ(s.count, 4);
+  for (const char* bad : {"4/4", "1", "-1/2", "a/b", "1/0", "/2", "1/"})
+    EXPECT_THROW(run::parse_shard(bad), std::invalid_argument) << bad;
+}
+
+TEST(Shard, DefaultsFromTheClusterEnvironment) {
+  auto from = [](std::map<std::string, std::string> env) {
+    return run::shard_from_environment([env](const char* k) -> const char* {
+      auto it = env.find(k);
+      return it == env.end() ? nullptr : it->second.c_str();
+    });
+  };
+  auto s = from({});
+  EXPECT_EQ(s.count, 1);
+  EXPECT_EQ(s.source, "");
+  s = from({{"SLURM_ARRAY_TASK_ID", "3"}, {"SLURM_ARRAY_TASK_COUNT", "4"}, {"OMPI_COMM_WORLD_RANK", "0"}});
+  EXPECT_EQ(s.index, 3);
+  EXPECT_EQ(s.count, 4);
+  EXPECT_EQ(s.source, "SLURM_ARRAY_TASK_ID");
+  s = from({{"OMPI_COMM_WORLD_RANK", "1"}, {"OMPI_COMM_WORLD_SIZE", "2"}});
+  EXPECT_EQ(s.index, 1);
+  EXPECT_EQ(s.count, 2);
+  s = from({{"JOB_COMPLETION_INDEX", "5"}, {"DEIXIS_SHARD_COUNT", "8"}});
+  EXPECT_EQ(s.index, 5);
+  EXPECT_EQ(s.count, 8);
+  // A resubmitted array task: SLURM counts 1 task, the experiment has 4 shards.
+  s = from({{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "1"}, {"DEIXIS_SHARD_COUNT", "4"}});
+  EXPECT_EQ(s.index, 2);
+  EXPECT_EQ(s.count, 4);
+  EXPECT_THROW(from({{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "1"}}), std::invalid_argument);
+  EXPECT_THROW(from({{"JOB_COMPLETION_INDEX", "1"}}), std::invalid_argument);
+  EXPECT_THROW(from({{"OMPI_COMM_WORLD_RANK", "x"}, {"OMPI_COMM_WORLD_SIZE", "2"}}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace deixis
