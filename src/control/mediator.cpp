@@ -70,6 +70,11 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
   const double ahead = std::min(cone_reading(out.steer), cone_reading(0.0));
   double v = std::min(p.max_speed, m.speed_gain * std::max(0.0, ahead - p.radius));
   v = std::min(v, m.target_gain * std::max(0.0, in.stop_range));
+  // ... and no faster than it can still brake in: v^2 = 2 a s, planned at 3/4
+  // of max_accel since the speed trails its command by a control period.
+  // With the linear law alone, at 3 m/s it reached the stop distance still
+  // doing 2 m/s and coasted 0.3 to 1 m past it.
+  v = std::min(v, std::sqrt(1.5 * p.max_accel * std::max(0.0, in.stop_range)));
   v = std::min(v, in.speed_cap);
   // The base turns slowly (30 deg/s): hold speed back while the heading is far off.
   v *= std::max(0.0, std::cos(std::min(std::abs(out.steer), kPi / 2)));
