@@ -4,19 +4,18 @@
 # Our reading: centre (10, 1), clockwise (away from the robot first, then back
 # towards it), radius 6.0 m shrinking linearly to 5.76 m, over 18 s: an arc of
 # about 18 m, i.e. about 1 m/s, well below the robot's 3 m/s. The target then
-# stays at (10.4, -4.75).
+# stays at (10.4, -4.75). Unlike crisman1993_open_field, the area of the
+# pursuit is clear: a direct `approach target` from the origin intercepts it.
 name: crisman1993_moving_target
 description: >-
   Open field, 30 x 24 m, with the paper's moving target: a spiral (circle of
   changing radius) from (10, 7) to (10.4, -4.75) at about 1 m/s, and a survey
-  cart on a polyline; start at the origin heading +x.
+  cart on a polyline; start at the origin heading +x; no obstacles in the way.
 boundary: [[-8, -10], [22, -10], [22, 14], [-8, 14]]
 obstacles:
-  # The paper's two obstacles near the origin-(10, 7) line, as in the open field.
-  - id: obstacle_1
-    polygon: [[3.3, 0.9], [4.7, 0.9], [4.7, 2.1], [3.3, 2.1]]
-  - id: obstacle_2
-    polygon: [[6.2, 5.53], [7.6, 5.53], [7.6, 6.9], [6.2, 6.9]]
+  # No obstacles in the pursuit area: Figure 6's two obstacles near the
+  # origin-(10, 7) line would hide the target as it turns south (obstacles
+  # block sight in this 2-D world) and end the pursuit with target_lost.
   - id: boulder
     polygon: [[-4.6, -6.4], [-3.4, -6.8], [-2.6, -5.9], [-3.1, -4.9], [-4.3, -5.0]]
   - id: woodpile

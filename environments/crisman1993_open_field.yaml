@@ -74,9 +74,11 @@ starts:
     at: [-6, 12]
     heading: -45
 goals:
-  # Easy: one approach of the target from the origin stops here.
+  # Easy: one approach of the target from the origin stops here. Centred 0.9 m
+  # short of the target, between the straight line (9.18, 6.43) and where the
+  # robot arrives after swerving below obstacle_2 (about (10.1, 6.0)).
   - id: at_target
-    at: [9.18, 6.43]
+    at: [9.55, 6.2]
     radius: 0.75
   # Easy from the origin: within 1.25 m of the flag, from any side.
   - id: red_flag
