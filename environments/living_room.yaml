@@ -79,6 +79,10 @@ landmarks:
   - id: fern
     label: Potted fern
     at: [5.4365, 4.4365]
+  - id: hall_light_switch
+    label: Hallway light switch beside the door
+    at: [-0.1, 3.0]
+    facing: 180
   - id: hall_mirror
     label: Hallway mirror, seen through the door
     at: [-1.6, 3.8]

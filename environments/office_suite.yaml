@@ -143,6 +143,10 @@ landmarks:
     label: Potted palm by the corridor
     at: [7.5, 1]
     facing: 90
+  - id: corridor_sign
+    label: Corridor sign 'Offices 301-306' at the corridor mouth
+    at: [8, 5.9]
+    facing: 180
   - id: sign_301
     label: Room 301 door sign
     at: [9.45, 6.8]

@@ -210,13 +210,14 @@ starts:
     at: [42.0, 20.5]
     heading: 270
 goals:
-  # Medium: on the main floor, 2-3 approaches from the charger or the dock.
+  # Medium: on the main floor; 2 commands from the charger or the dock for
+  # cnc_2, more for the valve (approaches from the side stop off its front).
   - id: cnc_2
     at: [11.25, 5.5]
     radius: 1.0
   - id: valve
     at: [16.0, 12.0]
-    radius: 0.9
+    radius: 1.0
   # Through the door: control-room sign, then the SCADA display.
   - id: control_room
     at: [45.0, 18.0]

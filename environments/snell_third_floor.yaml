@@ -7,7 +7,7 @@
 #   first corridor   x 0..40,     y 0..2.4    (elevators off its south side at x 25.5..28.5)
 #   second corridor  x 37.6..40,  y 2.4..17.5 (turns left, north, at the end; ends at the Snell-Dana door)
 #   office wing      x 32.4..34.4, y -6..0    (branches right, south), then east: y -6..-4, x 32.4..44
-#   office           x 36..41,    y -11..-6.2 (door 1.0 m in its north wall at x 37.5..38.5)
+#   office           x 36..41,    y -11..-6.2 (door 1.2 m in its north wall at x 37.4..38.6)
 #
 # The paper's routes, from just outside the elevators (start `elevators`):
 #   Figure 8: approach vending_machine_sign, doorknob, door_sign -> goal snell_dana_doorway.
@@ -32,14 +32,14 @@ boundary:
   - [28.5, 0]
   - [32.4, 0]         # office wing, west wall
   - [32.4, -6.0]      # office wing, south wall (the office door sign is on it)
-  - [37.5, -6.0]      # office door, 1.0 m, through a 0.2 m wall
-  - [37.5, -6.2]
+  - [37.4, -6.0]      # office door, 1.2 m (a wide lab-office door), through a 0.2 m wall
+  - [37.4, -6.2]
   - [36.0, -6.2]      # office, 5 x 4.8 m
   - [36.0, -11.0]
   - [41.0, -11.0]
   - [41.0, -6.2]
-  - [38.5, -6.2]
-  - [38.5, -6.0]
+  - [38.6, -6.2]
+  - [38.6, -6.0]
   - [44.0, -6.0]      # office wing, east end (stairs)
   - [44.0, -4.0]
   - [34.4, -4.0]      # office wing, north wall
@@ -93,6 +93,18 @@ landmarks:
     label: Elevator floor sign (3) between the elevator doors
     at: [27.0, -1.6]
     facing: 90
+  - id: floor_directory
+    label: Floor directory on the elevator vestibule's west wall
+    at: [25.5, -0.8]
+    facing: 0
+  - id: elevator_call_buttons
+    label: Elevator call buttons on the vestibule's east wall
+    at: [28.5, -0.8]
+    facing: 180
+  - id: office_door_frame
+    label: Door frame of office 345, seen from inside
+    at: [38.0, -6.2]
+    facing: 270
   - id: exit_sign_west
     label: Exit sign over the west stair door
     at: [0, 1.2]
@@ -123,7 +135,7 @@ landmarks:
     facing: 180
 starts:
   - id: elevators           # just outside the elevators, facing down the corridor
-    at: [27.0, 0.3]
+    at: [27.0, 0.9]
     heading: 0
   - id: west_stairs
     at: [1.2, 1.2]
