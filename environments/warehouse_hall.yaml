@@ -5,10 +5,9 @@
 # (46 columns x 11 rows of 1.2 x 4.8 m) with 1.8 m aisles and 1.8 m
 # cross aisles; 7+ m main aisles round the block; dock doors in the south wall,
 # an office block in the south-west corner, chargers in the north-west.
-# Two-sided aisle signs hang over every aisle's south mouth (and every fourth
-# aisle's north mouth); end labels on the racks face the west and east main
-# aisles; two-sided bay markers hang over every other rack row in aisles 6,
-# 18, 30 and 42.
+# Two-sided aisle signs hang over both mouths of every aisle; end labels on
+# the racks face the west and east main aisles; two-sided bay markers hang
+# over every other rack row in aisles 6, 18, 30 and 42.
 # Origin at the hall's south-west corner, +x east, +y north.
 name: warehouse_hall
 description: >-
@@ -1242,36 +1241,135 @@ landmarks:
   - id: aisle_01_north
     label: Aisle 1 sign (north end, two-sided)
     at: [10.1, 80.8]
+  - id: aisle_02_north
+    label: Aisle 2 sign (north end, two-sided)
+    at: [13.1, 80.8]
+  - id: aisle_03_north
+    label: Aisle 3 sign (north end, two-sided)
+    at: [16.1, 80.8]
+  - id: aisle_04_north
+    label: Aisle 4 sign (north end, two-sided)
+    at: [19.1, 80.8]
   - id: aisle_05_north
     label: Aisle 5 sign (north end, two-sided)
     at: [22.1, 80.8]
+  - id: aisle_06_north
+    label: Aisle 6 sign (north end, two-sided)
+    at: [25.1, 80.8]
+  - id: aisle_07_north
+    label: Aisle 7 sign (north end, two-sided)
+    at: [28.1, 80.8]
+  - id: aisle_08_north
+    label: Aisle 8 sign (north end, two-sided)
+    at: [31.1, 80.8]
   - id: aisle_09_north
     label: Aisle 9 sign (north end, two-sided)
     at: [34.1, 80.8]
+  - id: aisle_10_north
+    label: Aisle 10 sign (north end, two-sided)
+    at: [37.1, 80.8]
+  - id: aisle_11_north
+    label: Aisle 11 sign (north end, two-sided)
+    at: [40.1, 80.8]
+  - id: aisle_12_north
+    label: Aisle 12 sign (north end, two-sided)
+    at: [43.1, 80.8]
   - id: aisle_13_north
     label: Aisle 13 sign (north end, two-sided)
     at: [46.1, 80.8]
+  - id: aisle_14_north
+    label: Aisle 14 sign (north end, two-sided)
+    at: [49.1, 80.8]
+  - id: aisle_15_north
+    label: Aisle 15 sign (north end, two-sided)
+    at: [52.1, 80.8]
+  - id: aisle_16_north
+    label: Aisle 16 sign (north end, two-sided)
+    at: [55.1, 80.8]
   - id: aisle_17_north
     label: Aisle 17 sign (north end, two-sided)
     at: [58.1, 80.8]
+  - id: aisle_18_north
+    label: Aisle 18 sign (north end, two-sided)
+    at: [61.1, 80.8]
+  - id: aisle_19_north
+    label: Aisle 19 sign (north end, two-sided)
+    at: [64.1, 80.8]
+  - id: aisle_20_north
+    label: Aisle 20 sign (north end, two-sided)
+    at: [67.1, 80.8]
   - id: aisle_21_north
     label: Aisle 21 sign (north end, two-sided)
     at: [70.1, 80.8]
+  - id: aisle_22_north
+    label: Aisle 22 sign (north end, two-sided)
+    at: [73.1, 80.8]
+  - id: aisle_23_north
+    label: Aisle 23 sign (north end, two-sided)
+    at: [76.1, 80.8]
+  - id: aisle_24_north
+    label: Aisle 24 sign (north end, two-sided)
+    at: [79.1, 80.8]
   - id: aisle_25_north
     label: Aisle 25 sign (north end, two-sided)
     at: [82.1, 80.8]
+  - id: aisle_26_north
+    label: Aisle 26 sign (north end, two-sided)
+    at: [85.1, 80.8]
+  - id: aisle_27_north
+    label: Aisle 27 sign (north end, two-sided)
+    at: [88.1, 80.8]
+  - id: aisle_28_north
+    label: Aisle 28 sign (north end, two-sided)
+    at: [91.1, 80.8]
   - id: aisle_29_north
     label: Aisle 29 sign (north end, two-sided)
     at: [94.1, 80.8]
+  - id: aisle_30_north
+    label: Aisle 30 sign (north end, two-sided)
+    at: [97.1, 80.8]
+  - id: aisle_31_north
+    label: Aisle 31 sign (north end, two-sided)
+    at: [100.1, 80.8]
+  - id: aisle_32_north
+    label: Aisle 32 sign (north end, two-sided)
+    at: [103.1, 80.8]
   - id: aisle_33_north
     label: Aisle 33 sign (north end, two-sided)
     at: [106.1, 80.8]
+  - id: aisle_34_north
+    label: Aisle 34 sign (north end, two-sided)
+    at: [109.1, 80.8]
+  - id: aisle_35_north
+    label: Aisle 35 sign (north end, two-sided)
+    at: [112.1, 80.8]
+  - id: aisle_36_north
+    label: Aisle 36 sign (north end, two-sided)
+    at: [115.1, 80.8]
   - id: aisle_37_north
     label: Aisle 37 sign (north end, two-sided)
     at: [118.1, 80.8]
+  - id: aisle_38_north
+    label: Aisle 38 sign (north end, two-sided)
+    at: [121.1, 80.8]
+  - id: aisle_39_north
+    label: Aisle 39 sign (north end, two-sided)
+    at: [124.1, 80.8]
+  - id: aisle_40_north
+    label: Aisle 40 sign (north end, two-sided)
+    at: [127.1, 80.8]
   - id: aisle_41_north
     label: Aisle 41 sign (north end, two-sided)
     at: [130.1, 80.8]
+  - id: aisle_42_north
+    label: Aisle 42 sign (north end, two-sided)
+    at: [133.1, 80.8]
+  - id: aisle_43_north
+    label: Aisle 43 sign (north end, two-sided)
+    at: [136.1, 80.8]
+  - id: aisle_44_north
+    label: Aisle 44 sign (north end, two-sided)
+    at: [139.1, 80.8]
   - id: aisle_45_north
     label: Aisle 45 sign (north end, two-sided)
     at: [142.1, 80.8]
@@ -1457,14 +1555,14 @@ goals:
   - id: charging
     at: [2, 82]
     radius: 0.9
-  # hard: deep inside aisle 18 (1.8 m wide), 1 m short of its row-7 bay marker; a chain of markers
+  # hard: 40 m down aisle 18 (1.8 m wide), at its row-7 bay marker; a chain of markers
   - id: aisle_18_row_07
-    at: [61.1, 51]
-    radius: 0.75
-  # hard: deep inside aisle 42, far east, 1 m short of its row-9 bay marker
+    at: [61.1, 52]
+    radius: 1.2
+  # hard: deep inside aisle 42, far east, at its row-9 bay marker
   - id: aisle_42_row_09
-    at: [133.1, 64.2]
-    radius: 0.75
+    at: [133.1, 65.2]
+    radius: 1.2
   # far north-east corner, > 100 m from the office
   - id: returns_area
     at: [145, 87]

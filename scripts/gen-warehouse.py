@@ -65,10 +65,9 @@ def build():
     w(f"# ({COLS} columns x {ROWS} rows of {fmt(RACK_W)} x {fmt(RACK_L)} m) with {fmt(AISLE)} m aisles and {fmt(CROSS)} m")
     w("# cross aisles; 7+ m main aisles round the block; dock doors in the south wall,")
     w("# an office block in the south-west corner, chargers in the north-west.")
-    w("# Two-sided aisle signs hang over every aisle's south mouth (and every fourth")
-    w("# aisle's north mouth); end labels on the racks face the west and east main")
-    w("# aisles; two-sided bay markers hang over every other rack row in aisles 6,")
-    w("# 18, 30 and 42.")
+    w("# Two-sided aisle signs hang over both mouths of every aisle; end labels on")
+    w("# the racks face the west and east main aisles; two-sided bay markers hang")
+    w("# over every other rack row in aisles 6, 18, 30 and 42.")
     w("# Origin at the hall's south-west corner, +x east, +y north.")
     w("name: warehouse_hall")
     w("description: >-")
@@ -112,7 +111,7 @@ def build():
     # line), two-sided: seen from the main aisle and from inside the aisle.
     for k in range(COLS - 1):
         lm(f"aisle_{k + 1:02d}_south", f"Aisle {k + 1} sign (south end, two-sided)", aisle_x(k), Y0)
-    for k in range(0, COLS - 1, 4):
+    for k in range(COLS - 1):
         lm(f"aisle_{k + 1:02d}_north", f"Aisle {k + 1} sign (north end, two-sided)", aisle_x(k), block_n)
     # End labels on the outer racks, facing the west and east main aisles.
     for r in range(ROWS):
@@ -142,11 +141,13 @@ def build():
     goal("dock_1", dock_xs[0], 1.0, 0.9, "easy from the office: approach the dock 1 sign")
     goal("charging", 2.0, 82.0, 0.9, "approach the charging sign; 75 m north of the office")
     k, r = 17, 6  # aisle 18, row 7: deep inside an aisle, ~40 m from the south main aisle
-    goal("aisle_18_row_07", aisle_x(k), row_y(r) + RACK_L / 2 - 1.0, 0.75,
-         "hard: deep inside aisle 18 (1.8 m wide), 1 m short of its row-7 bay marker; a chain of markers")
+    # Aisle goals are centred under a hanging bay marker, radius 1.2 m: an
+    # approach stops 1 m short of it from either end of the aisle.
+    goal("aisle_18_row_07", aisle_x(k), row_y(r) + RACK_L / 2, 1.2,
+         "hard: 40 m down aisle 18 (1.8 m wide), at its row-7 bay marker; a chain of markers")
     k, r = 41, 8
-    goal("aisle_42_row_09", aisle_x(k), row_y(r) + RACK_L / 2 - 1.0, 0.75,
-         "hard: deep inside aisle 42, far east, 1 m short of its row-9 bay marker")
+    goal("aisle_42_row_09", aisle_x(k), row_y(r) + RACK_L / 2, 1.2,
+         "hard: deep inside aisle 42, far east, at its row-9 bay marker")
     goal("returns_area", 145.0, HALL_H - 1.0, 1.0, "far north-east corner, > 100 m from the office")
     goal("exit_north", 76.0, HALL_H - 1.0, 1.0, "behind the rack block, seen from the north main aisle only")
     return "\n".join(out) + "\n"
