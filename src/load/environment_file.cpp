@@ -132,7 +132,8 @@ EnvironmentCheck finish_check(Ctx& ctx, std::optional<YAML::Node> root, const st
     for (auto& d : world::validate(env, opt)) {
       bool follow_on = false;
       for (const auto& s : ctx.diagnostics())
-        follow_on = follow_on || s.path.rfind(d.path, 0) == 0 || d.path.rfind(s.path, 0) == 0;
+        follow_on = follow_on || s.path.rfind(d.path, 0) == 0 ||
+                    (s.path != "$" && d.path.rfind(s.path, 0) == 0);  // "$": a bad key, not a bad part
       if (!follow_on) semantic.push_back(std::move(d));
     }
     ctx.add_located(semantic);

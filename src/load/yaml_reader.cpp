@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -46,6 +47,30 @@ void Ctx::add_located(const Diagnostics& d) {
 }
 
 namespace {
+bool valid_utf8(const std::string& s) {
+  for (size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    size_t n = 0;
+    std::uint32_t cp = 0;
+    if (c < 0x80) n = 0, cp = c;
+    else if ((c & 0xE0) == 0xC0) n = 1, cp = c & 0x1F;
+    else if ((c & 0xF0) == 0xE0) n = 2, cp = c & 0x0F;
+    else if ((c & 0xF8) == 0xF0) n = 3, cp = c & 0x07;
+    else return false;
+    if (i + n >= s.size()) return false;  // truncated sequence
+    for (size_t k = 1; k <= n; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = (cp << 6) | (d & 0x3F);
+    }
+    // Overlong forms, surrogates and values beyond U+10FFFF are invalid.
+    static constexpr std::uint32_t kMin[] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kMin[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += n + 1;
+  }
+  return true;
+}
+
 // Tabs in indentation and runaway nesting are reported before yaml-cpp sees the text.
 bool prescan(Ctx& ctx, const std::string& text) {
   int line = 1, col = 1, depth = 0;
@@ -111,9 +136,16 @@ std::optional<YAML::Node> parse_text(Ctx& ctx, const std::string& text) {
   if (!prescan(ctx, text)) return std::nullopt;
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    // LoadAll, not Load: Load silently drops every document after the first.
+    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
+    if (!docs.empty()) root = docs[0];
+    for (size_t i = 1; i < docs.size(); ++i)
+      if (!docs[i].IsNull()) {
+        ctx.error(docs[i], "$", "a second YAML document ('---'): a file holds exactly one");
+        return std::nullopt;
+      }
   } catch (const YAML::Exception& e) {
-    ctx.error({e.mark.line >= 0 ? e.mark.line + 1 : 0, e.mark.column >= 0 ? e.mark.column + 1 : 0}, "$",
+    ctx.error({e.mark.line >= 0 ? e.mark.line + 1 : 1, e.mark.column >= 0 ? e.mark.column + 1 : 1}, "$",
               fmt::format("malformed YAML: {}", e.msg));
     return std::nullopt;
   } catch (const std::exception& e) {
@@ -311,6 +343,11 @@ std::optional<std::string> read_string(Ctx& ctx, const YAML::Node& n, const std:
       ctx.error(n, path, "string contains a control character");
       return std::nullopt;
     }
+  // Names and labels end up in SVG, HTML and CSV: they must be valid UTF-8.
+  if (!valid_utf8(s)) {
+    ctx.error(n, path, "string is not valid UTF-8");
+    return std::nullopt;
+  }
   return s;
 }
 

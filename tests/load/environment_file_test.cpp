@@ -289,6 +289,32 @@ TEST(EnvironmentText, EmptyAndCommentOnlyAndNonMapTexts) {
   expect_problem(r, 1, 8, "$", {"NUL"});
 }
 
+TEST(EnvironmentText, OneDocumentPerFile) {
+  auto r = check(kRoom + kStartsGoals + "---\nname: second\n");
+  expect_invalid(r, 1);
+  expect_problem(r, 9, 1, "$", {"second YAML document"});
+  // A leading or trailing document marker alone is fine.
+  r = check("---\n" + kRoom + kStartsGoals + "---\n");
+  EXPECT_TRUE(r.env) << all(r.problems);
+}
+
+TEST(EnvironmentText, StringsMustBeValidUtf8) {
+  auto r = check("name: caf\xC3\xA9 \xE2\x86\x92 \xF0\x9F\x9A\x80\n" + kRoom + kStartsGoals);  // é, an arrow, a rocket
+  ASSERT_TRUE(r.env) << all(r.problems);
+  for (const std::string bad : {"\xFF\xFE", "\xC3", "\xC0\xAF", "\xED\xA0\x80", "\xF4\x90\x80\x80", "a\x80" "b"}) {
+    r = check("name: x" + bad + "y\n" + kRoom + kStartsGoals);
+    expect_invalid(r, 1);
+    expect_problem(r, 1, 7, "$.name", {"not valid UTF-8"});
+  }
+}
+
+TEST(EnvironmentText, NonStringKeysDoNotHideOtherProblems) {
+  const auto r = check("? [a, b]\n: 1\n" + kRoom + "starts:\n  - {id: s, at: [-1, 1]}\ngoals: []\n");
+  expect_invalid(r, 2);
+  expect_problem(r, 1, 3, "$", {"keys must be plain strings"});
+  expect_problem(r, 5, 17, "$.starts[0].at", {"not in free space"});
+}
+
 TEST(EnvironmentText, UnknownKeysWithDidYouMean) {
   const auto r = check(kRoom +
                        "obstacels: []\n"
