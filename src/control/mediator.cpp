@@ -78,7 +78,11 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
   v = std::min(v, in.speed_cap);
   // The base turns slowly (30 deg/s): hold speed back while the heading is far off.
   v *= std::max(0.0, std::cos(std::min(std::abs(out.steer), kPi / 2)));
-  if (in.stop_range > 0.02) v = std::max(v, m.min_speed);  // creep the last centimetres
+  // Creep the last centimetres, but never into what is ahead: the floor
+  // ignored the sonar, so a robot turning in a pocket crept forward at
+  // min_speed into the wall in front (0.1 m kept for reading noise).
+  const double room = cone_reading(0.0) - p.radius - 0.1;
+  if (in.stop_range > 0.02) v = std::max(v, std::min(m.min_speed, m.speed_gain * std::max(0.0, room)));
   out.speed = std::max(0.0, v);
   return out;
 }

@@ -146,6 +146,19 @@ TEST(Mediator, SpeedZeroAtTheStopDistance) {
   EXPECT_DOUBLE_EQ(mediate(f.p, f.ring, pattern({}), in).speed, 1.1);
 }
 
+TEST(Mediator, NoCreepIntoAWallAhead) {
+  // A wall 0.32 m ahead (7 cm from the body), a clear way out at 90 deg:
+  // turn, but do not creep forward (the creeping floor used to ignore the sonar).
+  Fixture f;
+  const auto out = mediate(f.p, f.ring, pattern({-1, 0, 1}, 0.32), toward(0));
+  ASSERT_FALSE(out.blocked);
+  EXPECT_GE(std::abs(rad2deg(out.steer)), 90 - 1e-9);
+  EXPECT_NEAR(out.speed, 0.0, 1e-12);
+  // With room ahead it still creeps while turning hard.
+  const auto room = mediate(f.p, f.ring, pattern({-1, 0, 1}, 1.2), toward(0));
+  EXPECT_GT(room.speed, 0.0);
+}
+
 TEST(Mediator, HardTurnsSlowDown) {
   // The base turns at 30 deg/s at most: steering far off the heading holds speed back.
   Fixture f;
