@@ -38,6 +38,40 @@ std::string points_attr(const Frame& f, const std::vector<world::Vec2>& pts) {
   if (!out.empty()) out.pop_back();
   return out;
 }
+
+std::string paths_svg(const Frame& f, double s, const std::vector<SvgPath>& paths) {
+  std::string o;
+  for (const auto& p : paths) {
+    o += fmt::format("<g class=\"{}\">", xml_escape(p.css_class));
+    if (p.robot_radius > 0)
+      for (size_t i = 0; i < p.poses_xy.size(); ++i) {
+        const double x = f.X(p.poses_xy[i].x()), y = f.Y(p.poses_xy[i].y()), r = p.robot_radius * s;
+        const double th = i < p.poses_heading.size() ? p.poses_heading[i] : 0;
+        o += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"none\" stroke=\"{}\" stroke-opacity=\"0.45\"/>"
+                         "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-opacity=\"0.6\"/>",
+                         x, y, r, p.color, x, y, x + r * std::cos(th), y - r * std::sin(th), p.color);
+      }
+    o += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{:.1f}\" "
+                     "stroke-linejoin=\"round\"/>",
+                     points_attr(f, p.points), p.color, p.width_px);
+    for (size_t i = 0; i < p.markers.size(); ++i) {
+      o += fmt::format("<circle class=\"command-start\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"#fff\" stroke=\"{}\" "
+                       "stroke-width=\"2\">",
+                       f.X(p.markers[i].x()), f.Y(p.markers[i].y()), p.color);
+      if (i < p.marker_titles.size()) o += fmt::format("<title>{}</title>", xml_escape(p.marker_titles[i]));
+      o += "</circle>";
+    }
+    o += "</g>\n";
+  }
+  return o;
+}
+
+Frame frame_of(const world::Environment& env, const SvgMapOptions& opt) {
+  const geo::Box b = geo::bounding_box(env.boundary);
+  const double pad = 24;
+  const double s = (opt.width_px - 2 * pad) / std::max(b.width(), 1e-3);
+  return Frame{b.xmin, b.ymax, s, pad};
+}
 }  // namespace
 
 std::string svg_map(const world::Environment& env, const SvgMapOptions& opt, const std::vector<SvgPath>& paths) {
@@ -105,35 +139,22 @@ std::string svg_map(const world::Environment& env, const SvgMapOptions& opt, con
                        points_attr(f, track));
     }
     o += fmt::format("<title>{} ({})</title>", xml_escape(l.label), xml_escape(l.id));
-    if (opt.labels)
+    if (opt.labels && opt.fit_labels && x > 0.55 * W)
+      o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"#7a3d00\" text-anchor=\"end\">{}</text>", x - r - 2,
+                       y - r, xml_escape(l.label));
+    else if (opt.labels)
       o += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"#7a3d00\">{}</text>", x + r + 2, y - r,
                        xml_escape(l.label));
     o += "</g>\n";
   }
-  for (const auto& p : paths) {
-    o += fmt::format("<g class=\"{}\">", xml_escape(p.css_class));
-    if (p.robot_radius > 0)
-      for (size_t i = 0; i < p.poses_xy.size(); ++i) {
-        const double x = f.X(p.poses_xy[i].x()), y = f.Y(p.poses_xy[i].y()), r = p.robot_radius * s;
-        const double th = i < p.poses_heading.size() ? p.poses_heading[i] : 0;
-        o += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\" fill=\"none\" stroke=\"{}\" stroke-opacity=\"0.45\"/>"
-                         "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-opacity=\"0.6\"/>",
-                         x, y, r, p.color, x, y, x + r * std::cos(th), y - r * std::sin(th), p.color);
-      }
-    o += fmt::format("<polyline points=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{:.1f}\" "
-                     "stroke-linejoin=\"round\"/>",
-                     points_attr(f, p.points), p.color, p.width_px);
-    for (size_t i = 0; i < p.markers.size(); ++i) {
-      o += fmt::format("<circle class=\"command-start\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"4\" fill=\"#fff\" stroke=\"{}\" "
-                       "stroke-width=\"2\">",
-                       f.X(p.markers[i].x()), f.Y(p.markers[i].y()), p.color);
-      if (i < p.marker_titles.size()) o += fmt::format("<title>{}</title>", xml_escape(p.marker_titles[i]));
-      o += "</circle>";
-    }
-    o += "</g>\n";
-  }
+  o += paths_svg(f, s, paths);
   o += "</svg>\n";
   return o;
+}
+
+std::string svg_paths(const world::Environment& env, const SvgMapOptions& opt, const std::vector<SvgPath>& paths) {
+  const Frame f = frame_of(env, opt);
+  return paths_svg(f, f.s, paths);
 }
 
 }  // namespace deixis::render

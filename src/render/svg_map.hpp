@@ -25,10 +25,14 @@ struct SvgMapOptions {
   double width_px = 900;  // the drawing is scaled to this width
   bool labels = true;     // landmark / start / goal labels as text
   bool standalone = true; // include the XML prolog
+  bool fit_labels = false; // landmark labels in the right part of the map end at the mark (stay inside the drawing)
 };
 
 std::string xml_escape(std::string_view s);
 std::string svg_map(const world::Environment& env, const SvgMapOptions& opt = {},
                     const std::vector<SvgPath>& paths = {});
+// Only the <g> elements of `paths`, in the frame svg_map(env, opt) uses, to add
+// to a map later (the HTML report inserts them hidden and shows them on demand).
+std::string svg_paths(const world::Environment& env, const SvgMapOptions& opt, const std::vector<SvgPath>& paths);
 
 }  // namespace deixis::render

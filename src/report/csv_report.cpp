@@ -99,6 +99,8 @@ void episode_rows(const store::TaskRecord& t, std::ostream& out) {
 
 }  // namespace
 
+PairSummary pair_summary(const store::TaskRecord& t) { return summarize(t); }
+
 std::vector<PairSummary> pair_summaries(const store::ResultStore& s) {
   std::vector<PairSummary> out;
   s.for_each_task([&out](const store::TaskRecord& t) { out.push_back(summarize(t)); });

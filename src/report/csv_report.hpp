@@ -55,6 +55,7 @@ struct CoverageRow {
 // "P:L;P:L1+L2"; text that is not such JSON is returned unchanged.
 std::string commands_text(const std::string& commands_json);
 
+PairSummary pair_summary(const store::TaskRecord& t);  // one task (its episodes must be loaded)
 std::vector<PairSummary> pair_summaries(const store::ResultStore& s);  // task-identity order
 std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs);  // sorted by group
 std::vector<CoverageRow> coverage_rows(const store::ResultStore& s);

@@ -1,0 +1,31 @@
+#pragma once
+// Small, exact statistics for the reports: Wilson score intervals for rates and
+// the exact McNemar test for paired outcomes (flips between two result sets).
+#include <cstdint>
+
+namespace deixis::report {
+
+struct Interval {
+  double lo = 0, hi = 0;  // NaN, NaN when n == 0
+};
+
+// 95% (z = 1.959964) Wilson score interval of k successes in n trials.
+Interval wilson(std::int64_t k, std::int64_t n, double z = 1.959963984540054);
+
+// Exact binomial tail: P(X >= k) for X ~ Binomial(n, 1/2).
+double binomial_half_upper_tail(std::int64_t k, std::int64_t n);
+
+// Exact McNemar test on discordant pairs: `lost` = success -> failure,
+// `gained` = failure -> success.
+struct McNemar {
+  std::int64_t lost = 0, gained = 0;
+  double p_two_sided = 1;  // H0: flips are symmetric
+  double p_drop = 1;       // one-sided: P(at least `lost` of the flips go that way | H0)
+};
+McNemar mcnemar_exact(std::int64_t lost, std::int64_t gained);
+
+// 95% interval of a paired difference of proportions, (gained - lost) / n,
+// Wald with the paired variance (clipped to [-1, 1]).
+Interval paired_difference(std::int64_t lost, std::int64_t gained, std::int64_t n, double z = 1.959963984540054);
+
+}  // namespace deixis::report
