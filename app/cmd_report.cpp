@@ -1,4 +1,4 @@
-// deixis report DB --out DIR: the tables (and, later, the HTML page) of a result set.
+// deixis report DB --out DIR: the tables, meta.json and the HTML page (index.html) of a result set.
 #include <unistd.h>
 
 #include <cstdio>
@@ -14,6 +14,7 @@
 
 #include "app/commands.hpp"
 #include "report/csv_report.hpp"
+#include "report/html_report.hpp"
 #include "store/result_store.hpp"
 
 namespace deixis::app {
@@ -73,13 +74,15 @@ void add_report(CLI::App& app, int& exit_code) {
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("report", "Write the report of a results database into a folder: episodes.csv, "
-                                           "tasks.csv, coverage.csv");
+                                           "tasks.csv, coverage.csv, meta.json and index.html (docs/reports.md)");
   cmd->add_option("db", a->db, "Results database")->required();
   cmd->add_option("--out", a->out, "Output folder (created if missing)")->required();
   cmd->callback([a, &exit_code] {
     const auto db = store::ResultStore::open_read_only(a->db);
     // Everything is computed before anything is written.
     auto files = report::csv_files(db);
+    files.emplace_back("meta.json", report::meta_json(db).dump(2) + "\n");
+    files.emplace_back("index.html", report::html_report(db));
     for (const auto& path : write_all(a->out, files)) std::printf("%s\n", path.c_str());
     exit_code = 0;
   });
