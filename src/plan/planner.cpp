@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "common/angles.hpp"
 #include "sensors/camera.hpp"
@@ -93,7 +94,8 @@ std::vector<std::string> Planner::visible_landmarks(const sim::RobotState& s) co
   return ids;
 }
 
-Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set) const {
+Plan Planner::search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
+                     int max_commands) const {
   Plan out;
   const auto& env = sim_.world().env();
   const double q = bounds_.quantum_xy, qh = bounds_.quantum_heading;
@@ -136,13 +138,14 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
   // Candidate commands from a state: each primitive of the set on each visible
   // landmark (pairs of nearby landmarks for two-landmark primitives), nearest first.
   auto candidates = [&](const sim::RobotState& s) {
-    const auto vis = visible_landmarks(s);
-    std::vector<sim::Command> cmds;
+    const auto vis = visible_landmarks(s);  // nearest first
+    std::vector<std::pair<size_t, sim::Command>> ranked;  // (rank of the nearest landmark used, command)
     for (const auto& pname : set) {
       const auto* e = sim_.catalog().find(pname);
-      if (!e) continue;
+      // Goals are positions: a primitive that only turns cannot bring one closer.
+      if (!e || !e->impl->moves()) continue;
       if (e->impl->landmark_count() == 1) {
-        for (const auto& id : vis) cmds.push_back({pname, {id}});
+        for (size_t i = 0; i < vis.size(); ++i) ranked.push_back({i, {pname, {vis[i]}}});
       } else if (e->impl->landmark_count() == 2) {
         for (size_t i = 0; i < vis.size(); ++i)
           for (size_t j = i + 1; j < vis.size(); ++j) {
@@ -150,11 +153,18 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
             const auto* b = env.find_landmark(vis[j]);
             const double gap = (world::landmark_position(*a, s.time) - world::landmark_position(*b, s.time)).norm();
             // A pair worth driving between: wider than the robot, narrower than a hall.
-            if (gap > 2 * sim_.profile().radius && gap < 4.0) cmds.push_back({pname, {vis[i], vis[j]}});
+            if (gap > 2 * sim_.profile().radius && gap < 4.0) ranked.push_back({j, {pname, {vis[i], vis[j]}}});
           }
       }
     }
-    if (static_cast<int>(cmds.size()) > bounds_.max_candidates) cmds.resize(bounds_.max_candidates);
+    // Nearest landmarks first, every primitive of the set for each, so a larger
+    // set never crowds out the commands a smaller set would try.
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<sim::Command> cmds;
+    for (auto& [r, c] : ranked) {
+      if (static_cast<int>(cmds.size()) >= bounds_.max_candidates) break;
+      cmds.push_back(std::move(c));
+    }
     return cmds;
   };
 
@@ -174,7 +184,12 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
   };
 
   std::vector<Node> nodes;
-  std::unordered_map<Quant, double, QuantHash> best;  // quantized state -> cheapest (at the lowest depth)
+  std::unordered_map<Quant, double, QuantHash> best;  // place (coarse quantum) -> cheapest (at the lowest depth)
+  auto place = [&](const sim::RobotState& s) {
+    return Quant{std::llround(s.x / bounds_.dedup_xy), std::llround(s.y / bounds_.dedup_xy),
+                 std::llround(wrap_pi(s.heading) / bounds_.dedup_heading) % std::llround(2 * kPi / bounds_.dedup_heading),
+                 moving ? std::llround(s.time / 0.5) : 0};
+  };
   using Item = std::tuple<int, double, int>;          // depth, cost + heuristic, node index
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   auto h = [&](const sim::RobotState& s) {
@@ -213,7 +228,7 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
       if (++verifications >= 8) break;
       continue;
     }
-    if (node.depth >= bounds_.max_commands) continue;
+    if (node.depth >= max_commands) continue;
     if (out.expansions >= static_cast<std::uint64_t>(bounds_.max_expansions)) break;
     ++out.expansions;
     const sim::RobotState from = node.depth == 0 ? node.state : snap(node.state);
@@ -221,7 +236,7 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
       EdgeCache::Edge e;
       edge(from, c, e);
       if (e.outcome != sim::Outcome::reached) continue;
-      const Quant k = quantize(e.end);
+      const Quant k = place(e.end);
       const double cost = node.cost + e.path_length;
       auto it = best.find(k);
       if (it != best.end() && it->second <= cost) continue;
@@ -232,13 +247,43 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
   }
   out.status = Status::no_plan;
   out.detail = fmt::format("no sequence of at most {} commands from [{}] ends inside the goal ({} states expanded{})",
-                           bounds_.max_commands, [&] {
+                           max_commands, [&] {
                              std::string s;
                              for (size_t i = 0; i < set.size(); ++i) s += (i ? ", " : "") + set[i];
                              return s;
                            }(),
                            out.expansions, last_failure.empty() ? "" : "; " + last_failure);
   return out;
+}
+
+Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set) const {
+  // Widen the set one primitive at a time (its prefixes, in the set's order),
+  // each search looking only for plans with fewer commands than the best so
+  // far. A larger set then never does worse than a smaller one within the same
+  // budget: its extra branching cannot crowd out the plan the smaller set finds.
+  Plan best;
+  std::uint64_t expansions = 0, steps = 0, hits = 0, misses = 0;
+  for (size_t n = 1; n <= set.size(); ++n) {
+    const std::vector<std::string> prefix(set.begin(), set.begin() + static_cast<std::ptrdiff_t>(n));
+    const bool have = best.status == Status::found;
+    const int limit = have ? static_cast<int>(best.commands.size()) - 1 : bounds_.max_commands;
+    if (limit < 1) break;
+    Plan p = search(start, goal, prefix, limit);
+    expansions += p.expansions;
+    steps += p.sim_steps;
+    hits += p.cache_hits;
+    misses += p.cache_misses;
+    if (p.status == Status::unreachable || p.status == Status::no_visible_landmark) return p;
+    if (p.status == Status::found || !have) best = std::move(p);
+  }
+  if (best.status != Status::found && set.size() > 1)
+    best.detail = fmt::format("no sequence of at most {} commands from [{}] ends inside the goal ({} states expanded)",
+                              bounds_.max_commands, fmt::join(set, ", "), expansions);
+  best.expansions = expansions;
+  best.sim_steps = steps;
+  best.cache_hits = hits;
+  best.cache_misses = misses;
+  return best;
 }
 
 std::string plan_in_words(const std::vector<sim::Command>& commands, const world::Environment& env) {

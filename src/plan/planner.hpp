@@ -30,9 +30,11 @@ const char* to_string(Status s);
 struct Bounds {
   int max_commands = 6;         // longest plan
   int max_expansions = 400;     // search states expanded per pair
-  int max_candidates = 24;      // commands tried per state (nearest landmarks first)
-  double quantum_xy = 0.25;     // m, pose quantization for deduplication and the edge cache
+  int max_candidates = 40;      // commands tried per state (nearest landmarks first)
+  double quantum_xy = 0.25;     // m, pose quantization of the edge cache (where edge simulations start)
   double quantum_heading = deg2rad(15);  // rad
+  double dedup_xy = 0.5;        // m: search states this close (and dedup_heading) count as one place
+  double dedup_heading = deg2rad(30);  // rad
 };
 
 struct Plan {
@@ -76,6 +78,9 @@ class Planner {
   std::vector<std::string> visible_landmarks(const sim::RobotState& s) const;
 
  private:
+  Plan search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
+              int max_commands) const;
+
   const sim::Simulator& sim_;
   const geo::FreeSpace& fs_;
   Bounds bounds_;

@@ -37,6 +37,7 @@ class Face final : public Primitive {
  public:
   std::string_view name() const override;
   std::string_view description() const override;
+  bool moves() const override { return false; }
   std::vector<std::string> keys() const override;
   Guidance guide(const Params& p, const Percept& in, Memory& mem) const override;
 };

@@ -54,6 +54,7 @@ class Primitive {
   virtual std::string_view name() const = 0;
   virtual std::string_view description() const = 0;
   virtual int landmark_count() const { return 1; }   // 2 for go_between
+  virtual bool moves() const { return true; }        // false: only turns (useless toward a position goal)
   virtual std::vector<std::string> keys() const = 0;  // the Params it uses, as named in the catalog
   virtual Guidance guide(const Params& p, const Percept& in, Memory& mem) const = 0;
 };
