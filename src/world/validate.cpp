@@ -96,8 +96,10 @@ Diagnostics validate(const Environment& env, const ValidationOptions& opt) {
       for (const auto& p : env.obstacles[i].polygon)
         part_inside = part_inside || (geo::point_in_ring(env.boundary, p.x(), p.y()) &&
                                       geo::distance_to_boundary(env.boundary, p.x(), p.y()) > 1e-9);
-      err(path, fmt::format("obstacle '{}' {} the boundary", env.obstacles[i].id,
-                            part_inside ? "crosses" : "lies outside"));
+      const std::string& id = env.obstacles[i].id;
+      err(path, part_inside ? fmt::format("obstacle '{}' crosses the boundary: part of it lies outside", id)
+                            : fmt::format("obstacle '{}' lies outside the boundary (obstacles may touch walls, "
+                                          "not cross them)", id));
       obstacle_ok[i] = false;
     }
   }
