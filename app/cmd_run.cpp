@@ -35,7 +35,7 @@ struct RunArgs {
   std::string experiment, db, shard, progress = "auto", summary_json, catalog_dir = "catalog";
   std::vector<std::string> params;
   int threads = 0, max_attempts = 3;
-  bool force = false;
+  bool force = false, dry_run = false;
 };
 
 std::atomic<int> g_stop{0};
@@ -95,6 +95,11 @@ int run_experiment(const RunArgs& a) {
   for (const auto& t : all)
     if (experiment::in_shard(t, shard.index, shard.count)) tasks.push_back(t);
 
+  if (a.dry_run) {  // checked and expanded; nothing is written
+    std::printf("%s: %zu tasks (%zu sweep points), %zu episodes; shard %d/%d: %zu tasks\n", spec.name.c_str(),
+                all.size(), points.size(), all.size() * spec.repetitions, shard.index, shard.count, tasks.size());
+    return 0;
+  }
   std::string db_path = a.db;
   if (db_path.empty()) {
     std::filesystem::create_directories("results");  // git-ignored
@@ -208,6 +213,7 @@ void add_run(CLI::App& app, int& exit_code) {
                   "Runs that may die while running a task before it is recorded as crashed")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_flag("--dry-run", a->dry_run, "Check and expand the experiment, print its task counts, write nothing");
   cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/)")->capture_default_str();
   cmd->callback([a, &exit_code] { exit_code = run_experiment(*a); });
 }

@@ -1,9 +1,13 @@
 #include "run/executor.hpp"
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -84,6 +88,7 @@ Executor::Executor(const experiment::Spec& spec, const std::vector<experiment::S
   for (auto& g : groups_) g = std::make_unique<Group>();
   if (const char* h = std::getenv("DEIXIS_TEST_THROW_TASK")) throw_hook_ = h;
   if (const char* h = std::getenv("DEIXIS_TEST_CRASH_TASK")) crash_hook_ = h;
+  if (const char* h = std::getenv("DEIXIS_TEST_TASK_DELAY_MS")) delay_ms_ = std::clamp(std::atoi(h), 0, 60000);
 }
 
 Executor::~Executor() = default;
@@ -152,7 +157,12 @@ store::TaskRecord Executor::run(const experiment::Task& t) {
   store::TaskRecord rec;
   try {
     const auto& env = spec_.environments.at(t.env);
-    if (hook_matches(crash_hook_, t, env)) std::abort();  // test hook: a task that kills the process
+    if (hook_matches(crash_hook_, t, env)) {  // test hook: a task that kills the process
+      const rlimit no_core{0, 0};
+      setrlimit(RLIMIT_CORE, &no_core);
+      std::abort();
+    }
+    if (delay_ms_ > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms_));
     Group& g = group(t);
     if (!g.build_error.empty()) throw std::runtime_error(g.build_error);
     if (hook_matches(throw_hook_, t, env))

@@ -7,6 +7,7 @@
 // Test hooks (documented in docs/experiments.md), read once at construction:
 //   DEIXIS_TEST_THROW_TASK=<task id | environment name>  the task throws (recorded as error)
 //   DEIXIS_TEST_CRASH_TASK=<task id | environment name>  the task aborts the process
+//   DEIXIS_TEST_TASK_DELAY_MS=<ms>  every task first sleeps this long (kill tests need a run in progress)
 #include <cstddef>
 #include <memory>
 #include <mutex>
@@ -47,6 +48,7 @@ class Executor : public TaskRunner {
   const std::vector<experiment::SweepPoint>& points_;
   std::vector<std::unique_ptr<Group>> groups_;  // env * points + point
   std::string throw_hook_, crash_hook_;
+  int delay_ms_ = 0;
 };
 
 store::TaskKey task_key(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points,
