@@ -421,7 +421,7 @@ CompareResult compare(const ResultSet& base, const ResultSet& current, const Com
 
 std::string compare_text(const CompareResult& r) {
   std::string o = fmt::format("deixis compare\n  BASE    {}\n  CURRENT {}\n", r.base_source, r.current_source);
-  for (const auto& w : r.warnings) o += "warning: " + w + "\n";
+  if (!r.warnings.empty()) o += fmt::format("{} warning(s) on stderr\n", r.warnings.size());
   o += fmt::format("{} common episodes compared; rule: {}\n\n", r.common_episodes,
                    r.tolerance ? fmt::format("a rate that drops more than {:.1f} points is a regression", 100 * *r.tolerance)
                                : fmt::format("a drop significant at {} (one-sided exact McNemar) is a regression", r.alpha));

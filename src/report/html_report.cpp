@@ -32,7 +32,12 @@ using json = nlohmann::json;
 constexpr const char* kPalette[] = {"#4c78a8", "#f58518", "#54a24b", "#e45756", "#72b7b2",
                                     "#eeca3b", "#b279a2", "#ff9da6", "#9d755d", "#bab0ac"};
 
-double round_to(double v, double step) { return std::isfinite(v) ? std::round(v / step) * step : v; }
+// Rounded to a multiple of step (0.01, 0.001): dividing by the integer 1/step
+// keeps the shortest decimal text ("0.696", not "0.6960000000000001").
+double round_to(double v, double step) {
+  const double inv = std::round(1.0 / step);
+  return std::isfinite(v) ? std::round(v * inv) / inv : v;
+}
 json num_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 // Evenly thinned indices 0..n-1 (first and last kept).

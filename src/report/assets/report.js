@@ -143,6 +143,12 @@
   // ---------- failures ----------
   function failuresChart() {
     if (!DATA.outcomes.length) return;
+    // Only the outcomes that occur, in the fixed order and colours.
+    const present = {};
+    DATA.outcomes.forEach(function (r) { present[r.outcome] = true; });
+    const domain = [], range = [];
+    OUTCOMES.domain.forEach(function (o, i) { if (present[o]) { domain.push(o); range.push(OUTCOMES.range[i]); } });
+    Object.keys(present).forEach(function (o) { if (domain.indexOf(o) < 0) { domain.push(o); range.push('#17becf'); } });
     embed('chart-failures', {
       data: { values: DATA.outcomes },
       facet: { row: { field: 'env', type: 'nominal', title: null, sort: DATA.environments,
@@ -154,12 +160,12 @@
         encoding: {
           y: { field: 'set', type: 'nominal', title: null, sort: DATA.sets },
           x: { field: 'episodes', type: 'quantitative', aggregate: 'sum', stack: 'normalize', title: 'share of executions', axis: pct },
-          color: { field: 'outcome', type: 'nominal', scale: OUTCOMES, title: 'outcome' },
+          color: { field: 'outcome', type: 'nominal', scale: { domain: domain, range: range }, title: 'outcome' },
           order: { field: 'order', type: 'quantitative' },
           tooltip: [{ field: 'env' }, { field: 'set' }, { field: 'outcome' }, { field: 'episodes', aggregate: 'sum', title: 'executions' }],
         },
       },
-      transform: [{ calculate: 'indexof(' + JSON.stringify(OUTCOMES.domain) + ', datum.outcome)', as: 'order' }],
+      transform: [{ calculate: 'indexof(' + JSON.stringify(domain) + ', datum.outcome)', as: 'order' }],
       resolve: { scale: { y: 'independent' } },
     });
   }
@@ -395,8 +401,8 @@
       box.appendChild(el('p', { class: 'warning' }, 'No map for this environment.'));
     }
     return Promise.all([
-      timeChart('chart-cameras', tr, 'Camera pans (Figure 4)', [['cam_left', 'left camera'], ['cam_right', 'right camera']], 'pan (deg, relative to head)', ['#4c78a8', '#e45756']),
-      timeChart('chart-head', tr, 'Head pan (Figure 5)', [['head_pan', 'head pan']], 'pan (deg, relative to base)', ['#54a24b']),
+      timeChart('chart-cameras', tr, 'Camera pans relative to the head (cf. Figure 4)', [['cam_left', 'left camera'], ['cam_right', 'right camera']], 'degrees', ['#4c78a8', '#e45756']),
+      timeChart('chart-head', tr, 'Head pan relative to the base (cf. Figure 5)', [['head_pan', 'head pan']], 'degrees', ['#54a24b']),
       timeChart('chart-speed', tr, 'Speed', [['speed', 'speed']], 'm/s', ['#9d755d']),
     ]);
   }

@@ -1,0 +1,131 @@
+// The HTML page of a hand-built result set: self-contained, every YAML name
+// escaped (an environment whose label is <script>...</script>), the data block
+// valid JSON that no label can close, maps and traces drawn from the store.
+#include "report/html_report.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "common/hash.hpp"
+#include "store/result_store.hpp"
+#include "store/sample_records.hpp"
+#include "support/test_paths.hpp"
+
+namespace deixis::test {
+namespace {
+
+std::size_t count(const std::string& hay, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto p = hay.find(needle); p != std::string::npos; p = hay.find(needle, p + 1)) ++n;
+  return n;
+}
+
+store::TaskRecord hostile_task(const std::string& set, int successes) {
+  auto t = sample_task({.environment = "script_label", .start = "s1", .goal = "g1", .set = set, .successes = successes});
+  t.plan.commands = R"([{"primitive":"approach","landmark":"poster"},{"primitive":"approach","landmark":"tv"}])";
+  t.plan.words = "approach <script>alert(1)</script>, then approach Television & \"remote\"";
+  t.episodes[2].detail = "lost </script><b>bold</b>";
+  std::vector<store::TracePoint> pts;
+  for (int i = 0; i <= 50; ++i)
+    pts.push_back({0.1 * i, 1 + 0.15 * i, 1 + 0.1 * i, 30.0, 5.0 - 0.1 * i, 10.0 - 0.2 * i, -10.0 + 0.2 * i, 1.0, i < 25 ? 0 : 1});
+  t.traces.emplace_back(0, pts);
+  return t;
+}
+
+std::string hostile_db(const std::string& dir) {
+  const std::string path = dir + "/hostile.db";
+  auto s = store::ResultStore::open(path, sample_meta("unit <b>x</b>"));
+  const std::string yaml = read_file(source_path("tests/data/envs/good/script_label.yaml"));
+  s.put_environment("script_label", "00000000000000e1", yaml);
+  s.write_tasks({hostile_task("paper", 3), hostile_task("approach_only", 1)});
+  return path;
+}
+
+nlohmann::json data_block(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"deixis-data\">";
+  const auto a = html.find(open);
+  EXPECT_NE(a, std::string::npos);
+  const auto b = html.find("</script>", a);
+  return nlohmann::json::parse(html.substr(a + open.size(), b - a - open.size()));
+}
+
+TEST(HtmlReport, EscapesEveryNameAndLabel) {
+  const auto dir = temp_dir("html-report");
+  const auto db = store::ResultStore::open_read_only(hostile_db(dir));
+  const std::string html = report::html_report(db);
+  EXPECT_EQ(html.find("<script>alert(1)"), std::string::npos);
+  EXPECT_EQ(html.find("<b>bold</b>"), std::string::npos);
+  EXPECT_EQ(html.find("<b>x</b>"), std::string::npos);
+  EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);  // the map's label, as text
+  EXPECT_NE(html.find("Television &amp; &quot;remote&quot;"), std::string::npos);
+  // Exactly our five script elements end: the data block and four scripts (the
+  // embedded libraries cannot contain "</script").
+  EXPECT_EQ(count(html, "</script"), 5u);
+  EXPECT_EQ(count(html, "<script type=\"application/json\""), 1u);
+  const auto data = data_block(html);
+  bool found = false;
+  for (const auto& l : data["landmark_use"])
+    found = found || l["label"].get<std::string>().starts_with("<script>alert(1)</script>");
+  EXPECT_TRUE(found) << "the label reaches the charts as plain text";
+  EXPECT_EQ(data["tasks"][0]["episodes"][2]["detail"], "lost </script><b>bold</b>");
+}
+
+TEST(HtmlReport, SelfContainedWithMapsTracesAndCharts) {
+  const auto dir = temp_dir("html-report");
+  const auto db = store::ResultStore::open_read_only(hostile_db(dir));
+  const std::string html = report::html_report(db);
+  // Nothing to fetch: no external URL in a src or href attribute.
+  EXPECT_EQ(html.find("src=\"http"), std::string::npos);
+  EXPECT_EQ(html.find("href=\"http"), std::string::npos);
+  EXPECT_EQ(html.find("sourceMappingURL"), std::string::npos);
+  EXPECT_NE(html.find("vegaEmbed"), std::string::npos);
+  EXPECT_EQ(count(html, "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"deixis-map\""), 1u);
+  EXPECT_NE(html.find("<g class=\"trace t0\">"), std::string::npos);
+  EXPECT_NE(html.find("<g class=\"trace t1\">"), std::string::npos);
+  EXPECT_NE(html.find("class=\"command-start\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"chart-summary\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"chart-cameras\""), std::string::npos);
+  const auto data = data_block(html);
+  ASSERT_EQ(data["traces"].size(), 2u);
+  EXPECT_EQ(data["traces"][0]["t"].size(), 51u);
+  EXPECT_EQ(data["sets"], nlohmann::json({"approach_only", "paper"}));
+  // Both plans go through both landmarks: each is indispensable for the pair.
+  EXPECT_NE(html.find("id=\"landmark-dependence\""), std::string::npos);
+  // Coverage matches csv_report: paper 3/3 covered, approach_only 1/3 not.
+  int rows = 0;
+  for (const auto& r : data["coverage"])
+    if (r["metric"] == "coverage") {
+      ++rows;
+      EXPECT_EQ(r["value"].get<double>(), r["set"] == "paper" ? 1.0 : 0.0);
+    }
+  EXPECT_EQ(rows, 2);
+}
+
+TEST(HtmlReport, ThinsLongTracesAndLimitsTheirNumber) {
+  const auto dir = temp_dir("html-report");
+  const auto db = store::ResultStore::open_read_only(hostile_db(dir));
+  report::HtmlReportOptions opt;
+  opt.max_traces = 1;
+  opt.max_series_points = 10;
+  const auto data = data_block(report::html_report(db, opt));
+  ASSERT_EQ(data["traces"].size(), 1u);
+  EXPECT_EQ(data["traces"][0]["t"].size(), 10u);
+  EXPECT_DOUBLE_EQ(data["traces"][0]["t"].back().get<double>(), 5.0);  // the end is kept
+}
+
+TEST(HtmlReport, MetaJsonDescribesTheResultSet) {
+  const auto dir = temp_dir("html-report");
+  const auto db = store::ResultStore::open_read_only(hostile_db(dir));
+  const auto m = report::meta_json(db);
+  EXPECT_EQ(m["experiment"], "unit <b>x</b>");
+  EXPECT_EQ(m["config_hash"], db.meta().config_hash);
+  EXPECT_EQ(m["config"]["seed"], 7);
+  EXPECT_EQ(m["environments"][0]["name"], "script_label");
+  EXPECT_EQ(m["summary"]["episodes"], 6);
+}
+
+}  // namespace
+}  // namespace deixis::test
