@@ -98,7 +98,7 @@ TEST(PaperStationaryTarget, CameraPansEqualAndOppositeAndVergeOnApproach) {
     // The head lags the turning base: in steady state by (base step per
     // frame) / (1 - exp(-head rate * 0.1 s)), 3 deg / 0.63 = 4.7 deg at the
     // base's 30 deg/s, so |cl + cr| up to about 9.5 deg while it swerves
-    // (measured: median 2.7 to 3.3 deg, 90% 8.3 to 8.7 deg). Without
+    // (measured: median 2.9 to 3.7 deg, 90% 7.8 to 8.2 deg). Without
     // obstacles it settles under 1 deg (next test).
     EXPECT_LT(med, 4.0);
     EXPECT_LT(q90, 10.0);
