@@ -170,7 +170,13 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
 
   auto edge = [&](const sim::RobotState& from, const sim::Command& c, EdgeCache::Edge& e) {
     const Quant k = quantize(from);
-    const std::string key = fmt::format("{},{},{},{}|{}", k.ix, k.iy, k.ih, k.it, sim::to_string(c));
+    std::string key = fmt::format("{},{},{},{}|{}", k.ix, k.iy, k.ih, k.it, sim::to_string(c));
+    // The true start is not snapped: key it exactly, else a snapped state of
+    // another pair in the same cell shares its edges and the order in which
+    // tasks ran (threads, shards) would decide the plan.
+    const sim::RobotState sn = snap(from);
+    if (sn.x != from.x || sn.y != from.y || sn.heading != from.heading || sn.time != from.time)
+      key = fmt::format("start {:a},{:a},{:a},{:a}|{}", from.x, from.y, from.heading, from.time, sim::to_string(c));
     if (cache_ && cache_->find(key, e)) {
       ++out.cache_hits;
       return;

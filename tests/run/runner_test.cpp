@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "experiment/tasks.hpp"
+#include "load/environment_file.hpp"
 #include "load/experiment_file.hpp"
 #include "run/executor.hpp"
 #include "run/runner.hpp"
@@ -269,6 +270,35 @@ TEST_F(RunnerTest, TasksThatKeepKillingTheProcessAreRecordedAsCrashed) {
   ASSERT_EQ(crashed->episodes.size(), 2u);
   EXPECT_EQ(crashed->episodes[0].outcome, "crashed");
   EXPECT_EQ(db.task(tasks_[1].id)->status, store::TaskStatus::done);
+}
+
+// The planner's edge cache is shared by an environment's tasks. Two starts in
+// one cell of its pose grid once shared cached edges, and the task that ran
+// first decided the other's plan: results depended on scheduling.
+TEST_F(RunnerTest, PlansDoNotDependOnTheOrderTasksShareTheEdgeCache) {
+  auto env = load::load_environment(test::source_path("environments/living_room.yaml"));
+  ASSERT_FALSE(env.starts.empty());
+  world::Start twin = env.starts[0];
+  twin.id = "twin_of_" + twin.id;
+  twin.at += world::Vec2(0.1, 0.0);  // same planner cell (0.25 m, 15 degrees)
+  env.starts = {env.starts[0], twin};
+  spec_.environments = {env};
+  spec_.primitive_sets = {"approach_only"};
+  spec_.repetitions = 1;
+  spec_.planner = plan::Bounds{};
+  const auto tasks = experiment::expand(spec_, points_);
+  ASSERT_EQ(tasks.size(), 2 * env.goals.size());
+  auto plans = [&](bool reversed) {
+    run::Executor ex(spec_, points_);
+    std::map<std::string, std::string> out;
+    for (size_t i = 0; i < tasks.size(); ++i) {
+      const auto r = ex.run(tasks[reversed ? tasks.size() - 1 - i : i]);
+      EXPECT_EQ(r.status, store::TaskStatus::done) << r.error;
+      out[r.task_id] = r.plan.status + " " + r.plan.commands + " " + std::to_string(r.plan.nominal_path_length_m);
+    }
+    return out;
+  };
+  EXPECT_EQ(plans(false), plans(true));
 }
 
 TEST(Shard, ParsesKOverN) {
