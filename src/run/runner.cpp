@@ -167,7 +167,7 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   }
 
   Progress progress(opt.progress, opt.log_every_s, tasks.size(), s.skipped);
-  auto show = [&](bool force = false) { progress.update(s.done + s.crashed, s.failed, force); };
+  auto show = [&](bool force = false) { progress.update(s.done, s.failed + s.crashed, force); };
 
   // 1. Tasks that died with the process max_attempts times: recorded, not retried.
   if (!crashed.empty()) {
