@@ -271,7 +271,7 @@
         outcomesText(u) + ')' + (u.reference_m !== null && u.reference_m >= 0 ? '; shortest path ' + u.reference_m + ' m' : '')));
       row.appendChild(el('br'));
       row.appendChild(document.createTextNode('plan: ' + planText(u)));
-      const fail = u.episodes.find(function (e) { return !e.success; });
+      const fail = u.plan_status === 'found' && u.episodes.find(function (e) { return !e.success; });
       if (fail) {
         row.appendChild(el('br'));
         row.appendChild(document.createTextNode('first failure: ' + fail.outcome + (fail.detail ? ' – ' + fail.detail : '')));
