@@ -3,7 +3,7 @@
 # installed into web/node_modules by scripts/install-deps) and the report's own
 # script and style sheet (src/report/assets/). The page works offline because
 # nothing is fetched when it is opened.
-set(DEIXIS_WEB_DIR ${CMAKE_SOURCE_DIR}/web/node_modules)
+set(DEIXIS_WEB_DIR ${CMAKE_SOURCE_DIR}/web/node_modules CACHE PATH "npm packages of web/package.json (scripts/install-deps)")
 set(deixis_web_libs
   vega_js      ${DEIXIS_WEB_DIR}/vega/build/vega.min.js
   vega_lite_js ${DEIXIS_WEB_DIR}/vega-lite/build/vega-lite.min.js
