@@ -34,12 +34,6 @@ struct EpisodeArgs {
   bool json = false;
 };
 
-std::vector<geo::Ring> obstacle_rings(const world::Environment& env) {
-  std::vector<geo::Ring> rings;
-  for (const auto& o : env.obstacles) rings.push_back(o.polygon);
-  return rings;
-}
-
 nlohmann::json commands_json(const std::vector<sim::Command>& cmds) {
   auto cl = nlohmann::json::array();
   for (const auto& c : cmds) {
@@ -84,7 +78,7 @@ int run_episode(const EpisodeArgs& a) {
     const auto* set = catalog.find_set(a.set);
     if (!set) throw std::invalid_argument(fmt::format("no primitive set named '{}' in {}/primitives.yaml", a.set, a.catalog_dir));
     if (!goal) throw std::invalid_argument("--set plans to a goal: give --goal");
-    const auto fs = geo::build_free_space(env.boundary, obstacle_rings(env), robot.radius);
+    const auto fs = plan::build_free_space(env, robot.radius);
     plan::Bounds b;
     b.max_commands = a.max_commands;
     b.max_expansions = a.max_expansions;

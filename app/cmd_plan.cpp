@@ -50,9 +50,7 @@ void add_plan(CLI::App& app, int& exit_code) {
     if (!set) throw std::invalid_argument(fmt::format("no primitive set named '{}'", a->set));
     const world::World world(env);
     const sim::Simulator sim(world, robot, catalog);
-    std::vector<geo::Ring> rings;
-    for (const auto& o : env.obstacles) rings.push_back(o.polygon);
-    const auto fs = geo::build_free_space(env.boundary, rings, robot.radius);
+    const auto fs = plan::build_free_space(env, robot.radius);
     plan::Bounds b;
     b.max_commands = a->max_commands;
     b.max_expansions = a->max_expansions;

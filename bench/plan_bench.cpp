@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include <fmt/format.h>
+
 #include "common/rng.hpp"
 #include "geometry/free_space.hpp"
 #include "load/environment_file.hpp"
@@ -48,9 +50,7 @@ void plan_all_pairs(benchmark::State& state, const world::Environment& env, cons
   const auto catalog = primitives::default_catalog();
   const world::World w(env);
   const sim::Simulator sim(w, robot, catalog);
-  std::vector<geo::Ring> rings;
-  for (const auto& o : env.obstacles) rings.push_back(o.polygon);
-  const auto fs = geo::build_free_space(env.boundary, rings, robot.radius);
+  const auto fs = plan::build_free_space(env, robot.radius);
   std::uint64_t hits = 0, misses = 0, pairs = 0, found = 0;
   for (auto _ : state) {
     plan::EdgeCache cache;  // fresh per iteration: the cost of a whole environment

@@ -292,6 +292,13 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
   return best;
 }
 
+geo::FreeSpace build_free_space(const world::Environment& env, double radius) {
+  std::vector<geo::Ring> rings;
+  rings.reserve(env.obstacles.size());
+  for (const auto& o : env.obstacles) rings.push_back(o.polygon);
+  return geo::build_free_space(env.boundary, rings, radius);
+}
+
 std::string plan_in_words(const std::vector<sim::Command>& commands, const world::Environment& env) {
   auto label = [&](const std::string& id) {
     const auto* l = env.find_landmark(id);

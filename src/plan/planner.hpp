@@ -87,6 +87,9 @@ class Planner {
   EdgeCache* cache_;
 };
 
+// The reference free space of an environment for a disc of `radius` (m).
+geo::FreeSpace build_free_space(const world::Environment& env, double radius);
+
 // "approach the Television screen, then pass left of the Fire alarm".
 std::string plan_in_words(const std::vector<sim::Command>& commands, const world::Environment& env);
 

@@ -24,13 +24,7 @@ struct Fixture {
       : env(load::load_environment(test::source_path("tests/data/plan/" + file))),
         world(env),
         sim(world, robot, catalog),
-        fs(geo::build_free_space(env.boundary, rings(env), robot.radius)) {}
-
-  static std::vector<geo::Ring> rings(const world::Environment& e) {
-    std::vector<geo::Ring> r;
-    for (const auto& o : e.obstacles) r.push_back(o.polygon);
-    return r;
-  }
+        fs(plan::build_free_space(env, robot.radius)) {}
   plan::Plan plan(const std::string& start, const std::string& goal, const std::string& set) {
     return plan::Planner(sim, fs, plan::Bounds{}, &cache).plan(*env.find_start(start), *env.find_goal(goal),
                                                                  *catalog.find_set(set));

@@ -19,14 +19,8 @@ class SnellRoutes : public ::testing::Test {
   robot::RobotProfile robot = robot::crisman1993();
   primitives::Catalog catalog = primitives::default_catalog();
   sim::Simulator sim{world, robot, catalog};
-  geo::FreeSpace fs = geo::build_free_space(env.boundary, rings(), robot.radius);
+  geo::FreeSpace fs = plan::build_free_space(env, robot.radius);
   plan::EdgeCache cache;
-
-  std::vector<geo::Ring> rings() const {
-    std::vector<geo::Ring> r;
-    for (const auto& o : env.obstacles) r.push_back(o.polygon);
-    return r;
-  }
   plan::Plan plan(const std::string& goal) {
     return plan::Planner(sim, fs, plan::Bounds{}, &cache)
         .plan(*env.find_start("elevators"), *env.find_goal(goal), *catalog.find_set("approach_only"));
