@@ -9,6 +9,7 @@ void add_validate(CLI::App& app, int& exit_code);
 void add_draw(CLI::App& app, int& exit_code);
 void add_episode(CLI::App& app, int& exit_code);
 void add_plan(CLI::App& app, int& exit_code);
+void add_bench(CLI::App& app, int& exit_code);
 void add_run(CLI::App& app, int& exit_code);
 void add_merge(CLI::App& app, int& exit_code);
 void add_report(CLI::App& app, int& exit_code);

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   deixis::app::add_draw(app, exit_code);
   deixis::app::add_episode(app, exit_code);
   deixis::app::add_plan(app, exit_code);
+  deixis::app::add_bench(app, exit_code);
   deixis::app::add_run(app, exit_code);
   deixis::app::add_merge(app, exit_code);
   deixis::app::add_report(app, exit_code);
