@@ -379,11 +379,15 @@ CompareResult compare(const ResultSet& base, const ResultSet& current, const Com
     g.current = side(a.current);
     g.episodes = mcnemar_exact(a.ep_lost, a.ep_gained);
     g.pairs = mcnemar_exact(a.pair_lost, a.pair_gained);
-    g.success_change = paired_difference(a.ep_lost, a.ep_gained, g.base.episodes);
-    std::int64_t both_reachable = 0;
+    g.success_change = paired_difference(a.ep_lost, a.ep_gained, g.base.successes, g.base.episodes);
+    // Pairs reachable on either side; a pair counts as covered as in the report.
+    std::int64_t either_reachable = 0, base_covered = 0;
     for (std::size_t i = 0; i < a.base.size(); ++i)
-      if (a.base[i].reachable() || a.current[i].reachable()) ++both_reachable;
-    g.coverage_change = paired_difference(a.pair_lost, a.pair_gained, both_reachable);
+      if (a.base[i].reachable() || a.current[i].reachable()) {
+        ++either_reachable;
+        if (covered(a.base[i])) ++base_covered;
+      }
+    g.coverage_change = paired_difference(a.pair_lost, a.pair_gained, base_covered, either_reachable);
     std::vector<std::string> why;
     const double d_success = g.current.success_rate - g.base.success_rate;
     const double d_coverage = g.current.coverage - g.base.coverage;
@@ -470,13 +474,13 @@ std::string compare_html(const CompareResult& r) {
   auto e = [](const std::string& s) { return html_escape(s); };
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>deixis compare</title>\n"
                   "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; style-src 'unsafe-inline'\">\n"
-                  "<style>body{font:14px/1.45 system-ui,'DejaVu Sans',sans-serif;margin:20px auto;max-width:1280px;"
-                  "padding:0 20px;color:#1d2430}table{border-collapse:collapse;margin:8px 0 18px;font-size:13px}"
+                  "<style>body{font:14px/1.45 system-ui,'DejaVu Sans',sans-serif;margin:20px auto;max-width:1560px;"
+                  "padding:0 20px;color:#1d2430}table{border-collapse:collapse;margin:8px 0 18px;font-size:12px}"
                   "th,td{border:1px solid #d9dde3;padding:3px 8px;text-align:left;vertical-align:top}th{background:#eef1f5}"
                   "td.n{text-align:right;font-variant-numeric:tabular-nums;white-space:nowrap}.bad{background:#fde2e0}"
                   ".warning{background:#fff4e5;border-left:4px solid #f58518;padding:6px 10px;margin:4px 0}"
                   ".verdict{font-size:20px;font-weight:700}.verdict.bad{color:#b3261e;background:none}"
-                  ".verdict.ok{color:#1a7a3a}small{color:#5b6472}code{font-size:92%}</style></head>\n<body>\n";
+                  ".verdict.ok{color:#1a7a3a}td.verdict-cell{min-width:260px}small{color:#5b6472}code{font-size:92%}</style></head>\n<body>\n";
   h += "<h1>deixis compare</h1>\n";
   h += fmt::format("<p>BASE <code>{}</code><br>CURRENT <code>{}</code></p>\n", e(r.base_source), e(r.current_source));
   h += fmt::format("<p class=\"verdict {}\">{}</p>\n", r.regressed ? "bad" : "ok",
@@ -487,16 +491,20 @@ std::string compare_html(const CompareResult& r) {
                    r.common_episodes,
                    e(r.tolerance ? fmt::format("a rate that drops more than {:.1f} points is a regression", 100 * *r.tolerance)
                                  : fmt::format("a drop significant at {} is a regression", r.alpha)));
-  h += "<table><thead><tr><th>environment</th><th>primitive set</th><th>sweep point</th><th>success BASE</th>"
-       "<th>success CURRENT</th><th>change</th><th>executions lost / gained</th><th>p</th><th>coverage BASE</th>"
+  bool swept = false;
+  for (const auto& g : r.groups) swept = swept || (!g.sweep_point.empty() && g.sweep_point != "{}");
+  h += fmt::format("<table><thead><tr><th>environment</th><th>primitive set</th>{}<th>success BASE</th>",
+                   swept ? "<th>sweep point</th>" : "");
+  h += "<th>success CURRENT</th><th>change</th><th>executions lost / gained</th><th>p</th><th>coverage BASE</th>"
        "<th>coverage CURRENT</th><th>change</th><th>pairs lost / gained</th><th>p</th><th>verdict</th></tr></thead><tbody>\n";
   for (const auto& g : r.groups) {
     h += fmt::format(
-        "<tr{}><td>{}</td><td>{}</td><td>{}</td><td class=\"n\">{} <small>of {}</small></td><td class=\"n\">{}</td>"
+        "<tr{}><td>{}</td><td>{}</td>{}<td class=\"n\">{} <small>of {}</small></td><td class=\"n\">{}</td>"
         "<td class=\"n\">{} <small>{}</small></td><td class=\"n\">{} / {}</td><td class=\"n\">{}</td>"
         "<td class=\"n\">{} <small>of {}</small></td><td class=\"n\">{}</td><td class=\"n\">{} <small>{}</small></td>"
-        "<td class=\"n\">{} / {}</td><td class=\"n\">{}</td><td>{}</td></tr>\n",
-        g.regressed ? " class=\"bad\"" : "", e(g.environment), e(g.primitive_set), e(g.sweep_point), pct(g.base.success_rate),
+        "<td class=\"n\">{} / {}</td><td class=\"n\">{}</td><td class=\"verdict-cell\">{}</td></tr>\n",
+        g.regressed ? " class=\"bad\"" : "", e(g.environment), e(g.primitive_set),
+        swept ? "<td>" + e(g.sweep_point) + "</td>" : std::string(), pct(g.base.success_rate),
         g.base.episodes, pct(g.current.success_rate), signed_pts(g.current.success_rate - g.base.success_rate),
         e(interval_pts(g.success_change)), g.episodes.lost, g.episodes.gained, pvalue(g.episodes.p_drop),
         pct(g.base.coverage), g.base.reachable_pairs, pct(g.current.coverage),

@@ -460,7 +460,8 @@ class Builder {
          "<b>Coverage</b>: share of reachable start-goal pairs whose plan succeeded in more than half of its "
          "executions. Brackets are 95% Wilson intervals. <b>SPL</b>: success weighted by path length (1 = the "
          "geometric shortest path).</p>\n";
-    h += "<div class=\"chart\" id=\"chart-summary\"></div>\n";
+    h += "<div class=\"chart\" id=\"chart-summary\"></div>\n<p class=\"help\">Dots: the measured rate; lines: its 95% "
+         "interval. Narrow lines need many executions (success rate) or many pairs (coverage).</p>\n";
     h += "<table class=\"data\"><thead><tr><th>environment</th><th>primitive set</th>";
     if (swept()) h += "<th>sweep point</th>";
     h += "<th>pairs</th><th>reachable</th><th>planned</th><th>covered</th><th>coverage</th><th>episodes</th>"

@@ -39,13 +39,25 @@ McNemar mcnemar_exact(std::int64_t lost, std::int64_t gained) {
   return m;
 }
 
-Interval paired_difference(std::int64_t lost, std::int64_t gained, std::int64_t n, double z) {
+Interval paired_difference(std::int64_t lost, std::int64_t gained, std::int64_t base_successes, std::int64_t n,
+                           double z) {
   if (n <= 0) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
-  const double nn = static_cast<double>(n);
-  const double d = static_cast<double>(gained - lost) / nn;
-  const double var = (static_cast<double>(gained + lost) / nn - d * d) / nn;
-  const double half = z * std::sqrt(std::max(0.0, var));
-  return {std::max(-1.0, d - half), std::min(1.0, d + half)};
+  // 2x2 table: a both succeed, b = lost, c = gained, d both fail.
+  const double b = static_cast<double>(lost), c = static_cast<double>(gained), nn = static_cast<double>(n);
+  const double a = static_cast<double>(base_successes) - b, d = nn - a - b - c;
+  const std::int64_t current_successes = base_successes - lost + gained;
+  const double p1 = static_cast<double>(base_successes) / nn, p2 = static_cast<double>(current_successes) / nn;
+  const Interval w1 = wilson(base_successes, n, z), w2 = wilson(current_successes, n, z);
+  const double den = (a + b) * (c + d) * (a + c) * (b + d);
+  // Without any flip phi = 1 would shrink the interval to a point for some
+  // tables and not others; take the samples as independent there (wider, consistent).
+  const double phi = den > 0 && b + c > 0 ? (a * d - b * c) / std::sqrt(den) : 0.0;
+  const double diff = p2 - p1;
+  const double down = std::sqrt(std::max(0.0, (p2 - w2.lo) * (p2 - w2.lo) - 2 * phi * (p2 - w2.lo) * (w1.hi - p1) +
+                                                  (w1.hi - p1) * (w1.hi - p1)));
+  const double up = std::sqrt(std::max(0.0, (w2.hi - p2) * (w2.hi - p2) - 2 * phi * (w2.hi - p2) * (p1 - w1.lo) +
+                                                (p1 - w1.lo) * (p1 - w1.lo)));
+  return {std::max(-1.0, diff - down), std::min(1.0, diff + up)};
 }
 
 }  // namespace deixis::report

@@ -24,8 +24,13 @@ struct McNemar {
 };
 McNemar mcnemar_exact(std::int64_t lost, std::int64_t gained);
 
-// 95% interval of a paired difference of proportions, (gained - lost) / n,
-// Wald with the paired variance (clipped to [-1, 1]).
-Interval paired_difference(std::int64_t lost, std::int64_t gained, std::int64_t n, double z = 1.959963984540054);
+// 95% interval of the paired difference of proportions current - base
+// (= (gained - lost) / n) by Newcombe's hybrid score method (Newcombe 1998,
+// method 10): Wilson intervals of both sides combined with the phi correlation
+// of the 2x2 table. Unlike the Wald interval it does not collapse to a point
+// when every flip goes one way. Without flips phi is taken as 0. `base_successes`
+// counts successes in BASE.
+Interval paired_difference(std::int64_t lost, std::int64_t gained, std::int64_t base_successes, std::int64_t n,
+                           double z = 1.959963984540054);
 
 }  // namespace deixis::report

@@ -37,14 +37,21 @@ TEST(McNemar, ExactBinomialTails) {
   EXPECT_NEAR(binomial_half_upper_tail(1000, 2000), 0.5089195, 1e-6);  // Python: sum(comb(2000, i)) / 2**2000
 }
 
-TEST(PairedDifference, CentredOnTheChange) {
-  auto d = paired_difference(6, 2, 40);
-  EXPECT_LT(d.lo, -0.1);
-  EXPECT_GT(d.hi, -0.1);
-  EXPECT_LT(d.hi, 0.1);
-  auto z = paired_difference(0, 0, 40);
-  EXPECT_DOUBLE_EQ(z.lo, 0.0);
-  EXPECT_DOUBLE_EQ(z.hi, 0.0);
+TEST(PairedDifference, NewcombeHybridScore) {
+  // Newcombe (1998), Statistics in Medicine 17:2635-2650, worked example:
+  // 36 pairs both succeed, 12 lost, 2 gained, 0 both fail (n = 50): the difference of the marginal
+  // proportions is -0.2 with 95% interval -0.3404 to -0.0569 (method 10).
+  auto d = paired_difference(12, 2, 48, 50);
+  EXPECT_NEAR(d.lo, -0.3404, 1e-4);
+  EXPECT_NEAR(d.hi, -0.0569, 1e-4);
+  // Every flip one way: still a real interval (Wald would collapse to a point).
+  auto all = paired_difference(4, 0, 4, 4);
+  EXPECT_DOUBLE_EQ(all.lo, -1.0);
+  EXPECT_GT(all.hi, -0.8);
+  EXPECT_LT(all.hi, 0.0);
+  auto none = paired_difference(0, 0, 20, 40);  // no flip: centred on 0, not a point
+  EXPECT_LT(none.lo, -0.1);
+  EXPECT_NEAR(none.hi, -none.lo, 1e-12);
 }
 
 }  // namespace
