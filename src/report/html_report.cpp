@@ -462,6 +462,10 @@ class Builder {
          "geometric shortest path).</p>\n";
     h += "<div class=\"chart\" id=\"chart-summary\"></div>\n<p class=\"help\">Dots: the measured rate; lines: its 95% "
          "interval. Narrow lines need many executions (success rate) or many pairs (coverage).</p>\n";
+    h += pivot_html();
+    h += "<details><summary>All numbers (one row per environment, primitive set";
+    if (swept()) h += " and sweep point";
+    h += "; as coverage.csv)</summary>\n";
     h += "<table class=\"data\"><thead><tr><th>environment</th><th>primitive set</th>";
     if (swept()) h += "<th>sweep point</th>";
     h += "<th>pairs</th><th>reachable</th><th>planned</th><th>covered</th><th>coverage</th><th>episodes</th>"
@@ -487,7 +491,48 @@ class Builder {
           pct_interval(wilson(r.successes, r.episodes)),
           std::isfinite(r.mean_spl) ? fmt::format("{:.2f}", r.mean_spl) : "–");
     }
-    h += "</tbody></table>\n</section>\n";
+    h += "</tbody></table>\n</details>\n</section>\n";
+    return h;
+  }
+
+  // Environments down, primitive sets across: coverage (cell colour) and success rate, with intervals.
+  std::string pivot_html() const {
+    std::map<std::tuple<std::string, int, std::string>, const CoverageRow*> at;
+    std::map<std::string, int> point_of;
+    for (std::size_t i = 0; i < points_.size(); ++i) point_of[points_[i].text] = static_cast<int>(i);
+    for (const auto& r : coverage_) at[{r.environment, point_of[r.sweep_point], r.primitive_set}] = &r;
+    std::string h = "<h3>Coverage and success by environment and primitive set</h3>\n<p class=\"help\">Each cell: "
+                    "coverage in bold (the colour) with its 95% interval, below it the success rate of single "
+                    "executions.</p>\n<table class=\"data pivot\"><thead><tr><th>environment</th>";
+    if (swept()) h += "<th>sweep point</th>";
+    for (const auto& s : sets_)
+      h += fmt::format("<th><span class=\"swatch\" style=\"background:{}\"></span>{}</th>", set_colour(s), html_escape(s));
+    h += "</tr></thead><tbody>\n";
+    for (const auto& env : env_order_)
+      for (std::size_t k = 0; k < points_.size(); ++k) {
+        std::string row = fmt::format("<tr><td>{}</td>", html_escape(env));
+        if (swept()) row += fmt::format("<td>{}</td>", html_escape(points_[k].label));
+        bool any = false;
+        for (const auto& s : sets_) {
+          auto it = at.find({env, static_cast<int>(k), s});
+          if (it == at.end()) {
+            row += "<td></td>";
+            continue;
+          }
+          any = true;
+          const auto& r = *it->second;
+          const std::string style =
+              std::isfinite(r.coverage) ? fmt::format(" style=\"background:{}\"", rate_colour(r.coverage)) : "";
+          row += fmt::format(
+              "<td class=\"pv\"{} title=\"{} of {} reachable pairs covered; {} of {} executions reached the goal\">"
+              "<b>{}</b> <small>{}</small><br><span>success {}</span> <small>{}</small></td>",
+              style, r.successful_pairs, r.reachable_pairs, r.successes, r.episodes, pct(r.coverage),
+              pct_interval(wilson(r.successful_pairs, r.reachable_pairs)), pct(r.success_rate),
+              pct_interval(wilson(r.successes, r.episodes)));
+        }
+        if (any) h += row + "</tr>\n";
+      }
+    h += "</tbody></table>\n";
     return h;
   }
 
@@ -879,9 +924,15 @@ class Builder {
          "– the two camera pans (relative to the head) and the head pan (relative to the base) – and the speed; "
          "grey rules mark command starts.</p>\n";
     h += "<label>episode <select id=\"trace-select\">";
+    std::string group;
     for (std::size_t i = 0; i < traces_.size(); ++i) {
       const auto& tr = traces_[i];
       const auto& t = tasks_[tr.task];
+      if (t.p.key.environment != group) {
+        if (!group.empty()) h += "</optgroup>";
+        group = t.p.key.environment;
+        h += fmt::format("<optgroup label=\"{}\">", html_escape(group));
+      }
       std::string label = fmt::format("{} · {} → {} · {}", t.p.key.environment, t.p.key.start, t.p.key.goal,
                                       t.p.key.primitive_set);
       if (swept()) label += " · " + points_[t.sweep].label;
@@ -891,6 +942,7 @@ class Builder {
       label += fmt::format(" · rep {} · {}", tr.repetition, outcome);
       h += fmt::format("<option value=\"{}\">{}</option>", i, html_escape(label));
     }
+    if (!group.empty()) h += "</optgroup>";
     h += "</select></label>\n<div class=\"drill\"><div class=\"map-box\" id=\"drill-map\"></div><div>"
          "<div id=\"drill-facts\"></div><div class=\"chart\" id=\"chart-cameras\"></div><div class=\"chart\" "
          "id=\"chart-head\"></div><div class=\"chart\" id=\"chart-speed\"></div></div></div>\n</section>\n";
