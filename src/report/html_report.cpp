@@ -596,8 +596,10 @@ class Builder {
   double map_width(const world::Environment& env) const {
     const geo::Box b = geo::bounding_box(env.boundary);
     const double max_h = 520;
-    const double w = (max_h - 48) * b.width() / std::max(b.height(), 1e-3) + 48;
-    return std::clamp(w, 280.0, opt_.map_width_px);
+    const double aspect = b.width() / std::max(b.height(), 1e-3);
+    const double w = (max_h - 48) * aspect + 48;
+    // Wide buildings (corridors) get up to 1.6 x the width; the matrices then flow below.
+    return std::clamp(w, 280.0, aspect > 1.6 ? 1.6 * opt_.map_width_px : opt_.map_width_px);
   }
 
   std::string map_svg(const std::string& name) const {
