@@ -116,6 +116,23 @@ TEST(HtmlReport, ThinsLongTracesAndLimitsTheirNumber) {
   EXPECT_DOUBLE_EQ(data["traces"][0]["t"].back().get<double>(), 5.0);  // the end is kept
 }
 
+TEST(HtmlReport, EmptyResultSetAndMissingEnvironmentFile) {
+  const auto dir = temp_dir("html-report");
+  {
+    auto s = store::ResultStore::open(dir + "/empty.db", sample_meta());
+  }
+  const std::string empty = report::html_report(store::ResultStore::open_read_only(dir + "/empty.db"));
+  EXPECT_NE(empty.find("No episode of this result set was stored with a trace"), std::string::npos);
+  EXPECT_EQ(data_block(empty)["tasks"].size(), 0u);
+  {
+    auto s = store::ResultStore::open(dir + "/nofile.db", sample_meta());
+    s.write_tasks({sample_task()});  // environment "room" has no stored file
+  }
+  const std::string h = report::html_report(store::ResultStore::open_read_only(dir + "/nofile.db"));
+  EXPECT_NE(h.find("No environment file stored for this environment: no map."), std::string::npos);
+  EXPECT_NE(h.find("data-task=\"0\""), std::string::npos) << "the matrix is there without the map";
+}
+
 TEST(HtmlReport, MetaJsonDescribesTheResultSet) {
   const auto dir = temp_dir("html-report");
   const auto db = store::ResultStore::open_read_only(hostile_db(dir));
