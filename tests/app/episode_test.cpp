@@ -102,7 +102,9 @@ TEST(EpisodeApp, TraceCsvColumnsAndUnits) {
   for (size_t i = 1; i < rows.size(); ++i) {
     ASSERT_EQ(rows[i].size(), rows[0].size()) << i;
     const double t = std::stod(rows[i][0]);
-    if (i > 1) EXPECT_NEAR(t - prev_t, 0.1, 1e-6);  // one row per control period
+    if (i > 1) {
+      EXPECT_NEAR(t - prev_t, 0.1, 1e-6);  // one row per control period
+    }
     prev_t = t;
     max_heading = std::max(max_heading, std::abs(std::stod(rows[i][3])));
     max_speed = std::max(max_speed, std::stod(rows[i][7]));

@@ -277,7 +277,9 @@ TEST_F(SlurmCluster, ArrayAndMergeEqualOneProcessAlsoAfterScancelAndResubmit) {
   EXPECT_EQ(job_state(victim_job), "CANCELLED") << slurm_logs(r2);
   EXPECT_NE(job_state(merge2), "COMPLETED");
   EXPECT_FALSE(fs::exists(r2 + "/smoke.db")) << "the merge ran without all shards";
-  if (most >= 3) EXPECT_LT(stored(), most) << "the cancelled shard finished anyway";
+  if (most >= 3) {
+    EXPECT_LT(stored(), most) << "the cancelled shard finished anyway";
+  }
   EXPECT_GE(stored(), 1);  // what it saved before stopping is kept
 
   // 3. Resubmit only that shard (it resumes from its database) and merge again.

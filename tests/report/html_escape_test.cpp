@@ -30,7 +30,10 @@ TEST(JsonForScript, InvalidUtf8IsReplacedNotFatal) {
   const nlohmann::json j = {{"label", std::string("bad \xFF byte")}};
   const std::string out = json_for_script(j);
   EXPECT_NE(out.find("bad "), std::string::npos);
-  EXPECT_NO_THROW((void)nlohmann::json::parse(out));
+  EXPECT_NO_THROW({
+    const auto parsed = nlohmann::json::parse(out);
+    EXPECT_TRUE(parsed.is_object() || parsed.is_array() || parsed.is_string());
+  });
 }
 
 }  // namespace

@@ -44,7 +44,9 @@ struct Scenario {
     const auto* s = world->env().find_start(start);
     EXPECT_NE(s, nullptr) << start;
     const world::Goal* g = goal.empty() ? nullptr : world->env().find_goal(goal);
-    if (!goal.empty()) EXPECT_NE(g, nullptr) << goal;
+    if (!goal.empty()) {
+      EXPECT_NE(g, nullptr) << goal;
+    }
     std::string err;
     const auto cmds = sim::parse_commands(commands, &err);
     EXPECT_TRUE(cmds) << err;
