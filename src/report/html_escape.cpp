@@ -1,22 +1,11 @@
 #include "report/html_escape.hpp"
 
+#include "render/svg_map.hpp"
+
 namespace deixis::report {
 
-std::string html_escape(std::string_view s) {
-  std::string out;
-  out.reserve(s.size() + s.size() / 8);
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+// The same five entities as the SVG maps: one escaping rule for the whole report.
+std::string html_escape(std::string_view s) { return render::xml_escape(s); }
 
 std::string json_for_script(const nlohmann::json& j) {
   const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

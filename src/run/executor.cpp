@@ -109,9 +109,7 @@ Executor::Group& Executor::group(const experiment::Task& t) {
     experiment::apply_point(points_.at(t.point), g.profile, g.catalog);
     g.world = std::make_unique<world::World>(env);
     g.sim = std::make_unique<sim::Simulator>(*g.world, g.profile, g.catalog);
-    std::vector<geo::Ring> rings;
-    for (const auto& o : env.obstacles) rings.push_back(o.polygon);
-    g.free_space = geo::build_free_space(env.boundary, rings, g.profile.radius);
+    g.free_space = plan::build_free_space(env, g.profile.radius);
     g.cache = std::make_unique<plan::EdgeCache>();
     g.planner = std::make_unique<plan::Planner>(*g.sim, g.free_space, spec_.planner, g.cache.get());
     g.built = true;
