@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "common/angles.hpp"
 
@@ -40,7 +41,18 @@ SonarRing::SonarRing(const robot::Sonar& cfg) : cfg_(cfg) {
   std::sort(edge_.begin(), edge_.end());
   edge_.erase(std::unique(edge_.begin(), edge_.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
               edge_.end());
+  // No bin wider than 90 degrees (sparse rings leave wide gaps), so the
+  // cross-product membership tests in bin_of stay valid.
+  for (size_t b = 0; b < edge_.size(); ++b) {
+    const double hi = b + 1 < edge_.size() ? edge_[b + 1] : edge_[0] + kTwoPi;
+    if (hi - edge_[b] > kPi / 2) {
+      edge_.insert(edge_.begin() + static_cast<std::ptrdiff_t>(b) + 1, wrap_2pi(edge_[b] + kPi / 2));
+      std::sort(edge_.begin(), edge_.end());
+      b = static_cast<size_t>(-1);  // rescan from the start
+    }
+  }
   const int nb = static_cast<int>(edge_.size());
+  if (nb > kMaxSonarBins) throw std::logic_error("sonar ring: more angular bins than kMaxSonarBins");
   for (int b = 0; b < nb; ++b) {
     edge_ux_.push_back(std::cos(edge_[b]));
     edge_uy_.push_back(std::sin(edge_[b]));
@@ -58,13 +70,23 @@ SonarRing::SonarRing(const robot::Sonar& cfg) : cfg_(cfg) {
     bin_first_sensor_.push_back(first < 0 ? 0 : first);
     bin_sensor_count_.push_back(cnt);
   }
-}
-
-int SonarRing::bin_of(double a) const {
-  // Last edge <= a (bins wrap: before the first edge is the last bin).
-  const auto it = std::upper_bound(edge_.begin(), edge_.end(), a);
-  if (it == edge_.begin()) return static_cast<int>(edge_.size()) - 1;
-  return static_cast<int>(it - edge_.begin()) - 1;
+  bin_sensor_start_.push_back(0);
+  for (int b = 0; b < nb; ++b) {
+    for (int k = 0; k < bin_sensor_count_[b]; ++k) bin_sensors_.push_back((bin_first_sensor_[b] + k) % n);
+    bin_sensor_start_.push_back(static_cast<int>(bin_sensors_.size()));
+  }
+  // Pseudo-angle table: the bin at the start of each cell, by angle.
+  for (int k = 0; k < kLut; ++k) {
+    const double p = 4.0 * k / kLut;
+    double px, py;  // a direction with pseudo-angle p (the inverse of pseudo_angle)
+    if (p < 1) px = 1 - p, py = p;
+    else if (p < 2) px = 1 - p, py = 2 - p;
+    else if (p < 3) px = p - 3, py = 2 - p;
+    else px = p - 3, py = p - 4;
+    const double a = wrap_2pi(std::atan2(py, px));
+    const auto it = std::upper_bound(edge_.begin(), edge_.end(), a);
+    bin_lut_[k] = it == edge_.begin() ? nb - 1 : static_cast<int>(it - edge_.begin()) - 1;
+  }
 }
 
 void SonarRing::sensors_covering(double a, int& first, int& n) const {
@@ -91,66 +113,158 @@ void SonarRing::scan(const geo::WallIndex& walls, double x, double y, double hea
   else scan_exact(walls, x, y, heading, out);
 }
 
+int SonarRing::bin_of(double px, double py) const {
+  // The table guesses from the pseudo-angle; cross products with the bin edges
+  // decide, so membership is exact and consistent for every caller.
+  const int nb = static_cast<int>(edge_ux_.size());
+  int b = bin_lut_[std::min(kLut - 1, static_cast<int>(pseudo_angle(px, py) * (kLut / 4.0)))];
+  for (int k = 0; k < nb; ++k) {  // past the next edge: later bin
+    const int e = b + 1 == nb ? 0 : b + 1;
+    if (nb == 1 || geo::cross(edge_ux_[e], edge_uy_[e], px, py) < 0) break;
+    b = e;
+  }
+  for (int k = 0; k < nb; ++k) {  // before this bin's edge: earlier bin
+    if (nb == 1 || geo::cross(edge_ux_[b], edge_uy_[b], px, py) >= 0) break;
+    b = b == 0 ? nb - 1 : b - 1;
+  }
+  return b;
+}
+
 void SonarRing::scan_exact(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const {
-  const int n = cfg_.count;
-  const int nb = static_cast<int>(edge_.size());
+  const int nb = static_cast<int>(edge_ux_.size());
   const double R = cfg_.max_range, R2 = R * R;
   // Nearest distance per bin, squared.
-  std::array<double, 2 * kMaxSonars> bin2;
+  std::array<double, kMaxSonarBins> bin2;
   for (int b = 0; b < nb; ++b) bin2[b] = R2;
   const double c = std::cos(heading), s = std::sin(heading);
   const geo::Box box{x - R, y - R, x + R, y + R};
   walls.for_each_in_box(box, [&](const geo::Segment& w) {
-    if (geo::dist2_point_segment(x, y, w) >= R2) return;
-    // Robot frame.
+    // Robot frame, ordered counter-clockwise as seen from the robot.
     const double ax0 = w.ax - x, ay0 = w.ay - y, bx0 = w.bx - x, by0 = w.by - y;
-    const double ax = c * ax0 + s * ay0, ay = -s * ax0 + c * ay0;
-    const double bx = c * bx0 + s * by0, by = -s * bx0 + c * by0;
-    const double dx = bx - ax, dy = by - ay;
-    double aa = std::atan2(ay, ax), ab = std::atan2(by, bx);
-    if (aa < 0) aa += kTwoPi;
-    if (ab < 0) ab += kTwoPi;
-    // Walk the bins from A to B the short way round (a wall never wraps past the robot).
-    const bool ccw = geo::cross(ax, ay, bx, by) >= 0;
-    int b0 = bin_of(ccw ? aa : ab), b1 = bin_of(ccw ? ab : aa);
-    // One bin of slack each way guards endpoints that sit on a bin edge; clipping below is exact.
-    b0 = (b0 - 1 + nb) % nb;
-    b1 = (b1 + 1) % nb;
-    const double len2 = dx * dx + dy * dy;
-    for (int b = b0, guard = 0; guard <= nb; b = (b + 1) % nb, ++guard) {
-      if (bin_sensor_count_[b] > 0) {
-        const int e = (b + 1) % nb;
-        // Clip t in [0,1] to cross(u0, P) >= 0 and cross(P, u1) >= 0 (bins are < 180 degrees).
-        double t0 = 0, t1 = 1;
-        auto clip = [&](double f0, double df) {  // keep f0 + t df >= 0
-          if (df == 0) {
-            if (f0 < 0) t1 = -1;
-            return;
-          }
-          const double t = -f0 / df;
-          if (df > 0) t0 = std::max(t0, t);
-          else t1 = std::min(t1, t);
-        };
-        clip(geo::cross(edge_ux_[b], edge_uy_[b], ax, ay), geo::cross(edge_ux_[b], edge_uy_[b], dx, dy));
-        clip(geo::cross(ax, ay, edge_ux_[e], edge_uy_[e]), geo::cross(dx, dy, edge_ux_[e], edge_uy_[e]));
-        if (t0 <= t1) {
-          const double tf = len2 > 0 ? std::clamp(-(ax * dx + ay * dy) / len2, t0, t1) : t0;
-          const double px = ax + tf * dx, py = ay + tf * dy;
-          bin2[b] = std::min(bin2[b], px * px + py * py);
-        }
+    double ax = c * ax0 + s * ay0, ay = -s * ax0 + c * ay0;
+    double bx = c * bx0 + s * by0, by = -s * bx0 + c * by0;
+    double area = geo::cross(ax, ay, bx, by);  // twice the triangle robot-A-B
+    if (area < 0) {
+      std::swap(ax, bx);
+      std::swap(ay, by);
+      area = -area;
+    }
+    // The wall's nearest point (parameter tf on the line, clamped): out of range, nothing to see.
+    const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+    const double tf = len2 > 0 ? -(ax * dx + ay * dy) / len2 : 0.0;
+    const double tc = std::clamp(tf, 0.0, 1.0);
+    const double nx = ax + tc * dx, ny = ay + tc * dy, near2 = nx * nx + ny * ny;
+    if (near2 >= R2) return;
+    if (!(area > 0)) {  // radial wall, or the robot on its line: clip bin by bin
+      add_wall_clipped(ax, ay, bx, by, bin2.data());
+      return;
+    }
+    int b = bin_of(ax, ay);
+    // A on the bin's start edge also touches the bin before (cones are closed).
+    if (geo::cross(edge_ux_[b], edge_uy_[b], ax, ay) == 0) b = b == 0 ? nb - 1 : b - 1;
+    // Walk the bins from A's counter-clockwise until the one holding B. Along
+    // the wall the distance is convex, so away from the foot a bin's nearest
+    // point is where the wall enters or leaves it.
+    double t_in = 0, r2_in = ax * ax + ay * ay;
+    for (int guard = 0; guard < nb; ++guard) {
+      const int e = b + 1 == nb ? 0 : b + 1;
+      const double ux = edge_ux_[e], uy = edge_uy_[e];
+      const bool last = geo::cross(ux, uy, bx, by) < 0;  // B before the next edge
+      double t_out, r2_out;
+      if (last) {
+        t_out = 1;
+        r2_out = bx * bx + by * by;
+      } else {
+        // Where the wall crosses edge e; clamped onto the wall, so a wall
+        // lying along the edge (0 / 0 here) still gives one of its own points.
+        t_out = std::clamp(-geo::cross(ux, uy, ax, ay) / geo::cross(ux, uy, dx, dy), t_in, 1.0);
+        const double px = ax + t_out * dx, py = ay + t_out * dy;
+        r2_out = px * px + py * py;
       }
-      if (b == b1) break;
+      // The bin holding the foot of the perpendicular gets the wall's nearest point.
+      const double v = tf >= t_in && tf <= t_out ? near2 : std::min(r2_in, r2_out);
+      if (v < bin2[b]) bin2[b] = v;
+      if (last) break;
+      t_in = t_out;
+      r2_in = r2_out;
+      b = e;
     }
   });
+  finish(bin2.data(), out);
+}
+
+void SonarRing::add_wall_clipped(double ax, double ay, double bx, double by, double* bin2) const {
+  // Every bin, clipped exactly: t in [0,1] with cross(u0, P) >= 0 and cross(P, u1) >= 0.
+  const int nb = static_cast<int>(edge_ux_.size());
+  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
+  for (int b = 0; b < nb; ++b) {
+    if (bin_sensor_count_[b] == 0) continue;
+    const int e = b + 1 == nb ? 0 : b + 1;
+    double t0 = 0, t1 = 1;
+    auto clip = [&](double f0, double df) {  // keep f0 + t df >= 0
+      if (df == 0) {
+        if (f0 < 0) t1 = -1;
+        return;
+      }
+      const double t = -f0 / df;
+      if (df > 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+    };
+    if (nb > 1) {
+      clip(geo::cross(edge_ux_[b], edge_uy_[b], ax, ay), geo::cross(edge_ux_[b], edge_uy_[b], dx, dy));
+      clip(geo::cross(ax, ay, edge_ux_[e], edge_uy_[e]), geo::cross(dx, dy, edge_ux_[e], edge_uy_[e]));
+    }
+    if (t0 > t1) continue;
+    const double tf = len2 > 0 ? std::clamp(-(ax * dx + ay * dy) / len2, t0, t1) : t0;
+    const double px = ax + tf * dx, py = ay + tf * dy;
+    bin2[b] = std::min(bin2[b], px * px + py * py);
+  }
+}
+
+void SonarRing::finish(const double* bin2, SonarScan& out) const {
+  const int n = cfg_.count, nb = static_cast<int>(edge_ux_.size());
+  const double R2 = cfg_.max_range * cfg_.max_range;
   out.count = n;
   for (int i = 0; i < n; ++i) out.range[i] = R2;
-  for (int b = 0; b < nb; ++b) {
-    for (int k = 0; k < bin_sensor_count_[b]; ++k) {
-      const int i = (bin_first_sensor_[b] + k) % n;
-      out.range[i] = std::min(out.range[i], bin2[b]);
-    }
-  }
+  for (int b = 0; b < nb; ++b)
+    for (int k = bin_sensor_start_[b]; k < bin_sensor_start_[b + 1]; ++k)
+      out.range[bin_sensors_[k]] = std::min(out.range[bin_sensors_[k]], bin2[b]);
   for (int i = 0; i < n; ++i) out.range[i] = std::max(cfg_.min_range, std::sqrt(out.range[i]));
+}
+
+void SonarRing::scan_reference(const std::vector<geo::Segment>& walls, double x, double y, double heading,
+                               SonarScan& out, double widen) const {
+  // Every wall against every cone: clip to the cone's two half-planes (cones
+  // are narrower than 180 degrees) and take the nearest point left.
+  const int n = cfg_.count;
+  const double R = cfg_.max_range, h = cfg_.cone / 2 + widen;
+  out.count = n;
+  for (int i = 0; i < n; ++i) {
+    const double lo = heading + sensor_angle_[i] - h, hi = heading + sensor_angle_[i] + h;
+    const double ux0 = std::cos(lo), uy0 = std::sin(lo), ux1 = std::cos(hi), uy1 = std::sin(hi);
+    double best2 = R * R;
+    for (const auto& w : walls) {
+      const double ax = w.ax - x, ay = w.ay - y, dx = w.bx - w.ax, dy = w.by - w.ay;
+      double t0 = 0, t1 = 1;
+      auto clip = [&](double f0, double df) {  // keep f0 + t df >= 0
+        if (df == 0) {
+          if (f0 < 0) t1 = -1;
+          return;
+        }
+        const double t = -f0 / df;
+        if (df > 0) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+      };
+      clip(geo::cross(ux0, uy0, ax, ay), geo::cross(ux0, uy0, dx, dy));
+      clip(geo::cross(ax, ay, ux1, uy1), geo::cross(dx, dy, ux1, uy1));
+      if (t0 > t1) continue;
+      const double len2 = dx * dx + dy * dy;
+      const double tf = len2 > 0 ? std::clamp(-(ax * dx + ay * dy) / len2, t0, t1) : t0;
+      const double px = ax + tf * dx, py = ay + tf * dy;
+      best2 = std::min(best2, px * px + py * py);
+    }
+    out.range[i] = std::max(cfg_.min_range, std::sqrt(best2));
+  }
 }
 
 void SonarRing::scan_corners(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const {

@@ -16,6 +16,7 @@
 namespace deixis::sensors {
 
 constexpr int kMaxSonars = 64;
+constexpr int kMaxSonarBins = 2 * kMaxSonars + 4;  // cone edges, plus splits of gaps wider than 90 deg
 
 struct SonarScan {
   int count = 0;
@@ -37,17 +38,36 @@ class SonarRing {
   // Sensors whose closed cone contains direction a (rad, robot frame): first index and how many (circular).
   void sensors_covering(double a, int& first, int& n) const;
 
+  // Brute-force reference: every wall against every cone, no index, no bins
+  // (tests and benchmarks). widen (rad) widens each cone on both sides
+  // (negative: narrows), to bracket readings of walls lying on a cone's edge.
+  void scan_reference(const std::vector<geo::Segment>& walls, double x, double y, double heading, SonarScan& out,
+                      double widen = 0.0) const;
+
  private:
+  static constexpr int kLut = 1024;  // pseudo-angle cells of the bin lookup table
   void scan_exact(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
   void scan_corners(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
-  int bin_of(double a) const;  // a in [0, 2pi)
+  // Bin holding direction (px, py) of the robot frame (not the zero vector).
+  int bin_of(double px, double py) const;
+  // A wall the fast path cannot take (radial, or through the robot), clipped to every bin.
+  void add_wall_clipped(double ax, double ay, double bx, double by, double* bin2) const;
+  // Squared nearest distance per bin -> readings.
+  void finish(const double* bin2, SonarScan& out) const;
+  // Monotone in the angle of (x, y) over [0, 2 pi), in [0, 4): no trigonometry.
+  static double pseudo_angle(double x, double y) {
+    if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (y - x);
+    return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
+  }
 
   robot::Sonar cfg_;
   std::vector<double> sensor_angle_;
-  std::vector<double> edge_;              // bin start angles, sorted, in [0, 2pi)
+  std::vector<double> edge_;              // bin start angles, sorted, in [0, 2pi); bins <= 90 deg
   std::vector<double> edge_ux_, edge_uy_; // unit vectors of the bin edges
   std::vector<int> bin_first_sensor_;     // sensors covering each bin: [first, first + n) circular
   std::vector<int> bin_sensor_count_;
+  std::vector<int> bin_sensors_, bin_sensor_start_;  // the same, flattened: bin b's sensors [start[b], start[b+1])
+  std::array<int, kLut> bin_lut_{};
   double spacing_ = 0;
 };
 

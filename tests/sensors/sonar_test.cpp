@@ -242,6 +242,47 @@ TEST(Sonar, ExactMatchesDenseSampling) {
   }
 }
 
+// The binned scan against the brute-force reference (every wall against every
+// cone), to rounding: random walls, walls through bin edges and radial walls,
+// dense and sparse rings, narrow and wide cones.
+TEST(Sonar, ExactMatchesBruteForceReference) {
+  Rng rng(11);
+  struct Ring {
+    int count;
+    double cone_deg;
+  };
+  for (const Ring r : {Ring{24, 30}, Ring{24, 15}, Ring{16, 40}, Ring{4, 30}, Ring{1, 10}, Ring{7, 170}}) {
+    const auto cfg = config(r.count, r.cone_deg);
+    const SonarRing ring(cfg);
+    for (int trial = 0; trial < 300; ++trial) {
+      std::vector<geo::Segment> walls;
+      for (int k = 0; k < 8; ++k) {
+        const double x = rng.uniform() * 14 - 7, y = rng.uniform() * 14 - 7;
+        const double a = rng.uniform() * 2 * kPi, l = 0.05 + rng.uniform() * 6;
+        walls.push_back({x, y, x + l * std::cos(a), y + l * std::sin(a)});
+      }
+      // A radial wall, and a wall whose end sits exactly on a 15 degree line.
+      const double ra = deg2rad(15.0 * static_cast<int>(rng.uniform() * 24));
+      walls.push_back({1.5 * std::cos(ra), 1.5 * std::sin(ra), 3 * std::cos(ra), 3 * std::sin(ra)});
+      walls.push_back({2 * std::cos(ra), 2 * std::sin(ra), 2 * std::cos(ra) + 1, 2 * std::sin(ra) - 2});
+      const double heading = trial % 3 == 0 ? 0.0 : rng.uniform() * 2 * kPi;
+      const geo::WallIndex index(walls);
+      SonarScan fast, ref, wide, narrow;
+      ring.scan(index, 0, 0, heading, fast);
+      ring.scan_reference(walls, 0, 0, heading, ref);
+      ring.scan_reference(walls, 0, 0, heading, wide, 1e-9);
+      ring.scan_reference(walls, 0, 0, heading, narrow, -1e-9);
+      ASSERT_EQ(fast.count, ref.count);
+      for (int i = 0; i < fast.count; ++i) {
+        // Exact, up to which cone a wall lying on a cone edge counts in (1e-9 rad).
+        EXPECT_GE(fast.range[i], wide.range[i] - 1e-9) << r.count << "x" << r.cone_deg << " trial " << trial << " sensor " << i;
+        EXPECT_LE(fast.range[i], narrow.range[i] + 1e-9) << r.count << "x" << r.cone_deg << " trial " << trial << " sensor " << i;
+        if (wide.range[i] == narrow.range[i]) EXPECT_NEAR(fast.range[i], ref.range[i], 1e-9);
+      }
+    }
+  }
+}
+
 TEST(Sonar, NoiseStatisticsAndDeterminism) {
   robot::Sonar cfg = config();
   cfg.noise = 0.02;
