@@ -5,7 +5,9 @@
 
 namespace deixis::robot {
 
-void step_joint(JointState& s, const Joint& j, JointModel model, double desired, double dt) {
+namespace {
+// decay = exp(-rate dt), passed in so a fixed-step caller computes it once.
+void advance(JointState& s, const Joint& j, JointModel model, double desired, double dt, double decay) {
   desired = std::clamp(desired, j.min, j.max);
   const double vmax = j.max_velocity;
   if (model == JointModel::first_order) {
@@ -24,18 +26,18 @@ void step_joint(JointState& s, const Joint& j, JointModel model, double desired,
         t -= t_lin;
       }
     }
-    if (t > 0) ae *= std::exp(-j.rate * t);
+    if (t == dt) ae *= decay;
+    else if (t > 0) ae *= std::exp(-j.rate * t);
     const double old = s.angle;
     s.angle = std::clamp(desired + sign * ae, j.min, j.max);
     s.velocity = dt > 0 ? (s.angle - old) / dt : 0;
-    (void)e;
     return;
   }
   // Critically damped: x'' = -2w x' - w^2 (x - xd), integrated exactly over dt
   // for the unclipped case, then the velocity limit applied.
   const double w = j.rate;
   const double x0 = s.angle - desired, v0 = s.velocity;
-  const double ex = std::exp(-w * dt);
+  const double ex = decay;
   const double c = v0 + w * x0;
   double x = (x0 + c * dt) * ex;
   double v = (v0 - w * c * dt) * ex;
@@ -52,5 +54,15 @@ void step_joint(JointState& s, const Joint& j, JointModel model, double desired,
   }
   s.velocity = v;
 }
+}  // namespace
+
+void step_joint(JointState& s, const Joint& j, JointModel model, double desired, double dt) {
+  advance(s, j, model, desired, dt, std::exp(-j.rate * dt));
+}
+
+JointStepper::JointStepper(const Joint& j, JointModel model, double dt)
+    : j_(&j), model_(model), dt_(dt), decay_(std::exp(-j.rate * dt)) {}
+
+void JointStepper::step(JointState& s, double desired) const { advance(s, *j_, model_, desired, dt_, decay_); }
 
 }  // namespace deixis::robot

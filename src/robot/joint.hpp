@@ -17,4 +17,17 @@ struct JointState {
 // change the answer.
 void step_joint(JointState& s, const Joint& j, JointModel model, double desired, double dt);
 
+// The same at a fixed dt, with exp(-rate dt) computed once (the simulator's
+// sub-steps): identical results, no exp per call in the common case.
+class JointStepper {
+ public:
+  JointStepper(const Joint& j, JointModel model, double dt);
+  void step(JointState& s, double desired) const;
+
+ private:
+  const Joint* j_;
+  JointModel model_;
+  double dt_, decay_;  // s; exp(-rate dt)
+};
+
 }  // namespace deixis::robot
