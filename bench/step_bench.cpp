@@ -19,6 +19,7 @@
 #include "load/environment_file.hpp"
 #include "load/primitives_file.hpp"
 #include "load/robot_file.hpp"
+#include "perf/bench.hpp"
 #include "sensors/camera.hpp"
 #include "sensors/sonar.hpp"
 #include "sim/episode.hpp"
@@ -204,5 +205,37 @@ void BM_ControlStepSpread(benchmark::State& state, Route route) {
   }
 }
 BENCHMARK_CAPTURE(BM_ControlStepSpread, warehouse_hall, kHall);
+
+// The `deixis bench` workload: approach runs across the generated field of
+// constant wall density (perf::generated_field), 100 or 10,000 walls; the
+// brute-force variant reads every wall for every query and cone.
+void BM_FieldStep(benchmark::State& state, int walls, sim::Sensing sensing) {
+  static std::map<std::pair<int, int>, std::unique_ptr<world::World>> worlds;
+  const std::string root = DEIXIS_SOURCE_DIR;
+  static const auto robot = load::load_robot(root + "/catalog/robots/crisman1993.yaml");
+  static const auto catalog = load::load_primitive_catalog(root + "/catalog/primitives.yaml");
+  auto& w = worlds[{walls, static_cast<int>(sensing)}];
+  if (!w) w = std::make_unique<world::World>(perf::generated_field(walls), sensing == sim::Sensing::indexed ? 0.0 : 1e9);
+  const sim::Simulator sim(*w, robot, catalog, sensing);
+  const auto s0 = sim::start_state(w->env().starts[0]);
+  std::vector<sim::Command> cmds;
+  for (const auto& l : w->env().landmarks)
+    if (cmds.size() < 4 && sensors::landmark_in_sight(*w, l, l.at, {s0.x, s0.y}, robot.tracking_range))
+      cmds.push_back({"approach", {l.id}});
+  if (cmds.empty()) return state.SkipWithError("no landmark in sight");
+  std::uint64_t steps = 0;
+  size_t i = 0;
+  for (auto _ : state) {
+    sim::RobotState st = s0;
+    Rng rng(++i);
+    steps += sim.run_command(st, cmds[i % cmds.size()], &rng, nullptr, 0, 600).steps;
+  }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["per_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_FieldStep, 100, 100, sim::Sensing::indexed)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FieldStep, 10000, 10000, sim::Sensing::indexed)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_FieldStep, 10000_brute_force, 10000, sim::Sensing::brute_force)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -138,9 +138,11 @@ BenchResult run_bench(const BenchOptions& opt) {
   for (int walls : {100, 10000}) {
     const auto env = generated_field(walls);
     const world::World w(env);
-    const world::World naive(env, 1e9);  // one cell: every query scans every wall
+    // The brute-force reference: one grid cell (every sight line and collision
+    // query scans every wall) and every wall against every sonar cone.
+    const world::World naive(env, 1e9);
     const sim::Simulator sim(w, robot, catalog);
-    const sim::Simulator sim_naive(naive, robot, catalog);
+    const sim::Simulator sim_naive(naive, robot, catalog, sim::Sensing::brute_force);
     log(fmt::format("field with {} walls: {} obstacles, grid {}x{} cells of {:.2f} m", env.wall_count(),
                     env.obstacles.size(), w.walls().cells_x(), w.walls().cells_y(), w.walls().cell_size()));
     const auto runs = approach_runs(sim, 12);

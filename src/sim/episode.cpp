@@ -76,8 +76,9 @@ RobotState start_state(const world::Start& s) {
   return r;
 }
 
-Simulator::Simulator(const world::World& w, const robot::RobotProfile& p, const primitives::Catalog& c)
-    : world_(w), profile_(p), catalog_(c), ring_(p.sonar) {}
+Simulator::Simulator(const world::World& w, const robot::RobotProfile& p, const primitives::Catalog& c,
+                     Sensing sensing)
+    : world_(w), profile_(p), catalog_(c), ring_(p.sonar), sensing_(sensing) {}
 
 void Simulator::check(const Command& c) const {
   const auto* e = catalog_.find(c.primitive);
@@ -146,6 +147,8 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
   const int nsub = std::max(1, P.substeps);
   const double h = dt / nsub;
   const auto& walls = world_.walls();
+  const robot::JointStepper cam_l(P.camera_left, P.joint_model, h), cam_r(P.camera_right, P.joint_model, h),
+      head(P.head_pan, P.joint_model, h), base_joint(P.base, P.joint_model, h);
 
   CommandResult res;
   control::Tracker tracker;
@@ -182,7 +185,8 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
     const CameraSet cams = camera_poses(P, s);
     const auto obs_l = look(*this, ls, cams.left, s.time, rng);
     const auto obs_r = look(*this, ls, cams.right, s.time, rng);
-    ring_.scan(walls, s.x, s.y, s.heading, scan);
+    if (sensing_ == Sensing::indexed) ring_.scan(walls, s.x, s.y, s.heading, scan);
+    else ring_.scan_reference(walls.walls(), s.x, s.y, s.heading, scan);
     if (rng) ring_.add_noise(scan, *rng);
 
     // --- track
@@ -236,12 +240,12 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
     sub_x[0] = s.x;
     sub_y[0] = s.y;
     for (int k = 0; k < ns; ++k) {
-      robot::step_joint(s.cam_left, P.camera_left, P.joint_model, tr.desired.cam_left, h);
-      robot::step_joint(s.cam_right, P.camera_right, P.joint_model, tr.desired.cam_right, h);
-      robot::step_joint(s.head, P.head_pan, P.joint_model, tr.desired.head, h);
+      cam_l.step(s.cam_left, tr.desired.cam_left);
+      cam_r.step(s.cam_right, tr.desired.cam_right);
+      head.step(s.head, tr.desired.head);
       robot::JointState base{s.heading, s.heading_rate};
       const double th_before = s.heading;
-      robot::step_joint(base, P.base, P.joint_model, heading_des, h);
+      base_joint.step(base, heading_des);
       s.heading = base.angle;
       s.heading_rate = base.velocity;
       const double dv = std::clamp(v_des - s.speed, -P.max_accel * h, P.max_accel * h);
@@ -275,8 +279,12 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
       }
     } else if (c_chord < cap) {
       gap = c_chord - sag - P.radius;
+    } else if (res.min_clearance > cap - P.radius) {
+      // Nothing within cap of the chord, so the gap here is at least cap - radius: only a gap
+      // below the smallest so far matters, so bound the search there (inf beyond).
+      gap = walls.nearest_distance(s.x, s.y, res.min_clearance + P.radius) - P.radius;
     } else {
-      gap = walls.nearest_distance(s.x, s.y) - P.radius;
+      gap = res.min_clearance;  // at least cap - radius here: no smaller
     }
     res.min_clearance = std::min(res.min_clearance, gap);
 

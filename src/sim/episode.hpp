@@ -95,9 +95,14 @@ struct EpisodeResult {
   std::vector<world::Vec2> command_starts;
 };
 
+// How the simulator's sonar ring reads the walls. brute_force is the
+// reference for benchmarks and tests: every wall against every cone.
+enum class Sensing { indexed, brute_force };
+
 class Simulator {
  public:
-  Simulator(const world::World& w, const robot::RobotProfile& p, const primitives::Catalog& c);
+  Simulator(const world::World& w, const robot::RobotProfile& p, const primitives::Catalog& c,
+            Sensing sensing = Sensing::indexed);
 
   // Throws std::invalid_argument for an unknown primitive or landmark, or a wrong landmark count.
   void check(const Command& c) const;
@@ -123,6 +128,7 @@ class Simulator {
   robot::RobotProfile profile_;
   const primitives::Catalog& catalog_;
   sensors::SonarRing ring_;
+  Sensing sensing_;
 };
 
 }  // namespace deixis::sim
