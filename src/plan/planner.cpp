@@ -23,17 +23,33 @@ const char* to_string(Status s) {
   return "unknown";
 }
 
-bool EdgeCache::find(const std::string& key, Edge& out) const {
-  std::lock_guard<std::mutex> lock(mu_);
-  auto it = map_.find(key);
-  if (it == map_.end()) return false;
-  out = it->second;
-  return true;
-}
-
-void EdgeCache::put(const std::string& key, const Edge& e) {
-  std::lock_guard<std::mutex> lock(mu_);
-  map_.emplace(key, e);
+bool EdgeCache::get_or_compute(const std::string& key, Edge& out, const std::function<Edge()>& compute) {
+  std::unique_lock<std::mutex> lock(mu_);
+  for (;;) {
+    auto it = map_.find(key);
+    if (it == map_.end()) break;
+    if (it->second.ready) {
+      out = it->second.edge;
+      return true;
+    }
+    done_.wait(lock);  // in flight on another thread (or erased after it threw)
+  }
+  map_.emplace(key, Slot{});
+  lock.unlock();
+  Edge e;
+  try {
+    e = compute();
+  } catch (...) {
+    lock.lock();
+    map_.erase(key);
+    done_.notify_all();
+    throw;
+  }
+  lock.lock();
+  map_[key] = {e, true};
+  done_.notify_all();
+  out = e;
+  return false;
 }
 
 std::size_t EdgeCache::size() const {
@@ -177,16 +193,14 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     const sim::RobotState sn = snap(from);
     if (sn.x != from.x || sn.y != from.y || sn.heading != from.heading || sn.time != from.time)
       key = fmt::format("start {:a},{:a},{:a},{:a}|{}", from.x, from.y, from.heading, from.time, sim::to_string(c));
-    if (cache_ && cache_->find(key, e)) {
-      ++out.cache_hits;
-      return;
-    }
-    ++out.cache_misses;
-    sim::RobotState s = from;
-    const auto r = sim_.run_command(s, c, nullptr, nullptr, 0);
-    e = {r.outcome, s, r.path_length, r.duration, r.min_clearance, r.steps};
-    out.sim_steps += r.steps;
-    if (cache_) cache_->put(key, e);
+    auto simulate = [&] {
+      sim::RobotState s = from;
+      const auto r = sim_.run_command(s, c, nullptr, nullptr, 0);
+      out.sim_steps += r.steps;
+      return EdgeCache::Edge{r.outcome, s, r.path_length, r.duration, r.min_clearance, r.steps};
+    };
+    const bool hit = cache_ ? cache_->get_or_compute(key, e, simulate) : (e = simulate(), false);
+    ++(hit ? out.cache_hits : out.cache_misses);
   };
 
   std::vector<Node> nodes;

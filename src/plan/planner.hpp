@@ -6,7 +6,9 @@
 // facing side) within reach of the head. Fewer commands first, then shorter
 // paths. States are deduplicated on a quantized pose, and edge simulations
 // are cached per environment and shared across start-goal pairs.
+#include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -59,13 +61,21 @@ class EdgeCache {
     double path_length, duration, min_clearance;
     std::uint64_t steps;
   };
-  bool find(const std::string& key, Edge& out) const;
-  void put(const std::string& key, const Edge& e);
+  // The edge for `key`: found, or computed once by compute() (outside the
+  // lock). A thread asking for an edge another thread is computing waits for
+  // it rather than simulating it again, so threads do no duplicate work.
+  // Returns true when this call did not compute it.
+  bool get_or_compute(const std::string& key, Edge& out, const std::function<Edge()>& compute);
   std::size_t size() const;
 
  private:
+  struct Slot {
+    Edge edge{};
+    bool ready = false;  // false: a thread is computing it
+  };
   mutable std::mutex mu_;
-  std::unordered_map<std::string, Edge> map_;
+  std::condition_variable done_;
+  std::unordered_map<std::string, Slot> map_;
 };
 
 class Planner {
