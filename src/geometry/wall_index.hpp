@@ -5,8 +5,8 @@
 //
 // Why a grid: the catalog's walls have roughly constant local density, and
 // queries are small (a robot disc, a sonar range, a sight line). A grid gives
-// O(1) cell lookup and a straight DDA walk for sight lines; measured against
-// CGAL's AABB tree in docs/performance.md.
+// O(1) cell lookup and a straight DDA walk for sight lines; 5-15x faster than
+// CGAL's AABB tree here (bench/wall_index_bench.cpp, docs/performance.md).
 #include <cstdint>
 #include <limits>
 #include <vector>
