@@ -283,7 +283,9 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
     const auto entries = p.entries();
     if (p.ok() && entries.empty()) ctx.error(*n, "$.sweep", "the sweep is empty: give at least one parameter path with values, or remove sweep:");
     std::size_t points = 1;
-    for (const auto& [key, v] : entries) {
+    for (const auto& entry : entries) {
+      const std::string& key = entry.first;  // not a structured binding: clang 14 cannot capture one
+      const YAML::Node& v = entry.second;
       p.get(key, false);
       const std::string kp = "$.sweep." + key;
       if (auto why = check_path(key); !why.empty()) {
