@@ -11,8 +11,9 @@ namespace {
 // Readings of the sensors whose axes lie within `half` of direction a.
 double min_reading_near(const sensors::SonarRing& ring, const sensors::SonarScan& scan, double a, double half) {
   double m = ring.config().max_range;
-  for (int i = 0; i < scan.count; ++i)
-    if (std::abs(wrap_pi(ring.sensor_angle(i) - a)) <= half + 1e-9) m = std::min(m, scan.range[i]);
+  int first, n;
+  ring.sensors_within(a, half, first, n);
+  for (int k = 0; k < n; ++k) m = std::min(m, scan.range[(first + k) % scan.count]);
   return m;
 }
 }  // namespace

@@ -90,22 +90,23 @@ SonarRing::SonarRing(const robot::Sonar& cfg) : cfg_(cfg) {
 }
 
 void SonarRing::sensors_covering(double a, int& first, int& n) const {
-  // Closed cones, decided per sensor rather than by the bins: a direction on
-  // a cone edge belongs to every sensor meeting there whatever the rounding.
-  // (Steering candidates k * 30 deg off a target straight ahead fall exactly
-  // on the edges of 24 x 30 deg cones; the bin lookup gave 2 of the 3 sensors
-  // there, chosen by the last bit of the angle.)
+  // Closed cones, decided from the sensor axes rather than the bins: a
+  // direction on a cone edge belongs to every sensor meeting there whatever
+  // the rounding. (Steering candidates k * 30 deg off a target straight ahead
+  // fall exactly on the edges of 24 x 30 deg cones; a bin lookup gave 2 of
+  // the 3 sensors there, chosen by the last bit of the angle.)
+  sensors_within(a, std::min(cfg_.cone, kTwoPi) / 2, first, n);
+}
+
+void SonarRing::sensors_within(double a, double half, int& first, int& n) const {
+  // Sensor i qualifies when |a - i spacing| <= half (mod 2 pi), with 1e-9 rad
+  // of tolerance: i in [ceil((a - half) / spacing), floor((a + half) / spacing)].
   const int N = cfg_.count;
-  const double h = std::min(cfg_.cone, kTwoPi) / 2 + 1e-9;
-  first = 0;
-  n = 0;
-  int any = -1;
-  for (int i = 0; i < N && any < 0; ++i)
-    if (in_cone(a, sensor_angle_[i], h)) any = i;
-  if (any < 0) return;
-  first = any;
-  while (n < N && in_cone(a, sensor_angle_[(first - 1 + N) % N], h) && (first - 1 + N) % N != any) first = (first - 1 + N) % N;
-  while (n < N && in_cone(a, sensor_angle_[(first + n) % N], h)) ++n;
+  const double h = half + 1e-9;
+  const double lo = std::ceil((a - h) / spacing_), hi = std::floor((a + h) / spacing_);
+  n = static_cast<int>(std::min<double>(N, std::max(0.0, hi - lo + 1)));
+  const int f = static_cast<int>(std::fmod(lo, N));
+  first = n > 0 ? (f < 0 ? f + N : f) : 0;
 }
 
 void SonarRing::scan(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const {

@@ -37,6 +37,8 @@ class SonarRing {
   void add_noise(SonarScan& s, Rng& rng) const;
   // Sensors whose closed cone contains direction a (rad, robot frame): first index and how many (circular).
   void sensors_covering(double a, int& first, int& n) const;
+  // Sensors whose axis lies within `half` (rad, 1e-9 tolerance) of direction a: first index and how many.
+  void sensors_within(double a, double half, int& first, int& n) const;
 
   // Brute-force reference: every wall against every cone, no index, no bins
   // (tests and benchmarks). widen (rad) widens each cone on both sides
