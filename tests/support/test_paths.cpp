@@ -1,9 +1,12 @@
 #include "support/test_paths.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -85,6 +88,55 @@ RunResult run_deixis(const std::vector<std::string>& args, const std::string& cw
   r.out = read_file(out_path);
   r.err = read_file(err_path);
   return r;
+}
+
+Child spawn_deixis(const std::vector<std::string>& args, const ChildOptions& opt) {
+  const std::string dir = temp_dir("child");
+  Child c;
+  c.out_path = dir + "/out";
+  c.err_path = dir + "/err";
+  c.pid = fork();
+  if (c.pid == 0) {
+    for (const char* k : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE",
+                          "JOB_COMPLETION_INDEX", "DEIXIS_SHARD_COUNT", "DEIXIS_TEST_THROW_TASK",
+                          "DEIXIS_TEST_CRASH_TASK", "DEIXIS_TEST_TASK_DELAY_MS"})
+      unsetenv(k);
+    for (const auto& [k, v] : opt.env) setenv(k.c_str(), v.c_str(), 1);
+    if (!opt.cwd.empty() && chdir(opt.cwd.c_str()) != 0) _exit(127);
+    const int o = open(c.out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = open(c.err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int in = open("/dev/null", O_RDONLY);
+    dup2(o, 1), dup2(e, 2), dup2(in, 0);
+    if (opt.max_file_bytes > 0) {
+      signal(SIGXFSZ, SIG_IGN);  // kept across exec: write() then fails with EFBIG instead of killing
+      const rlimit lim{opt.max_file_bytes, opt.max_file_bytes};
+      if (setrlimit(RLIMIT_FSIZE, &lim) != 0) _exit(126);
+    }
+    std::vector<std::string> copy = args;
+    std::string bin = deixis_binary();
+    std::vector<char*> argv{bin.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(bin.c_str(), argv.data());
+    _exit(127);
+  }
+  return c;
+}
+
+RunResult wait_deixis(const Child& c) {
+  int status = 0;
+  while (waitpid(c.pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  RunResult r;
+  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  r.out = read_file(c.out_path);
+  r.err = read_file(c.err_path);
+  return r;
+}
+
+RunResult run_deixis_with(const std::vector<std::string>& args, const ChildOptions& opt) {
+  return wait_deixis(spawn_deixis(args, opt));
 }
 
 }  // namespace deixis::test

@@ -1,5 +1,9 @@
 #pragma once
 // Paths and helpers shared by the test suites.
+#include <sys/types.h>
+
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,5 +24,25 @@ struct RunResult {
 };
 // Runs the deixis binary with args (no shell), capturing stdout and stderr.
 RunResult run_deixis(const std::vector<std::string>& args, const std::string& cwd = "");
+
+// A deixis child with more control: environment, working folder, a file size limit.
+struct ChildOptions {
+  std::string cwd;                          // "" = the test's
+  std::map<std::string, std::string> env;   // set in the child (cluster and DEIXIS_TEST_* variables are cleared first)
+  std::uint64_t max_file_bytes = 0;         // RLIMIT_FSIZE in the child, 0 = none; SIGXFSZ is ignored, so a write
+                                            // past it fails with EFBIG as on a full disk
+};
+inline ChildOptions in_dir(const std::string& cwd) {
+  ChildOptions o;
+  o.cwd = cwd;
+  return o;
+}
+struct Child {
+  pid_t pid = -1;
+  std::string out_path, err_path;
+};
+Child spawn_deixis(const std::vector<std::string>& args, const ChildOptions& opt = {});
+RunResult wait_deixis(const Child& c);  // waits as long as it takes
+RunResult run_deixis_with(const std::vector<std::string>& args, const ChildOptions& opt);
 
 }  // namespace deixis::test
