@@ -62,6 +62,8 @@ Planner::Planner(const sim::Simulator& sim, const geo::FreeSpace& fs, Bounds b, 
 
 namespace {
 
+constexpr int kMaxVerifications = 8;  // goal states whose command list fails the nominal check from the true start
+
 bool has_moving(const world::Environment& env) {
   for (const auto& l : env.landmarks)
     if (l.motion.kind != world::LandmarkMotion::Kind::none) return true;
@@ -245,11 +247,17 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
         return out;
       }
       last_failure = fmt::format("{} failed its nominal check: {}", plan_in_words(cmds, env), check.detail);
-      if (++verifications >= 8) break;
+      if (++verifications >= kMaxVerifications) {
+        out.stopped_by = fmt::format("gave up after {} plans failed their nominal check", kMaxVerifications);
+        break;
+      }
       continue;
     }
     if (node.depth >= max_commands) continue;
-    if (out.expansions >= static_cast<std::uint64_t>(bounds_.max_expansions)) break;
+    if (out.expansions >= static_cast<std::uint64_t>(bounds_.max_expansions)) {
+      out.stopped_by = fmt::format("the expansion budget (max_expansions {}) ran out", bounds_.max_expansions);
+      break;
+    }
     ++out.expansions;
     const sim::RobotState from = node.depth == 0 ? node.state : snap(node.state);
     for (const auto& c : candidates(from)) {
@@ -266,13 +274,14 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     }
   }
   out.status = Status::no_plan;
-  out.detail = fmt::format("no sequence of at most {} commands from [{}] ends inside the goal ({} states expanded{})",
+  out.detail = fmt::format("no sequence of at most {} commands from [{}] ends inside the goal ({} states expanded{}{})",
                            max_commands, [&] {
                              std::string s;
                              for (size_t i = 0; i < set.size(); ++i) s += (i ? ", " : "") + set[i];
                              return s;
                            }(),
-                           out.expansions, last_failure.empty() ? "" : "; " + last_failure);
+                           out.expansions, out.stopped_by.empty() ? "" : "; " + out.stopped_by,
+                           last_failure.empty() ? "" : "; " + last_failure);
   return out;
 }
 
@@ -283,6 +292,7 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
   // budget: its extra branching cannot crowd out the plan the smaller set finds.
   Plan best;
   std::uint64_t expansions = 0, steps = 0, hits = 0, misses = 0;
+  std::string stopped_by;  // the first search that ended early, and why
   for (size_t n = 1; n <= set.size(); ++n) {
     const std::vector<std::string> prefix(set.begin(), set.begin() + static_cast<std::ptrdiff_t>(n));
     const bool have = best.status == Status::found;
@@ -293,12 +303,14 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
     steps += p.sim_steps;
     hits += p.cache_hits;
     misses += p.cache_misses;
+    if (stopped_by.empty() && !p.stopped_by.empty()) stopped_by = fmt::format("[{}]: {}", fmt::join(prefix, ", "), p.stopped_by);
     if (p.status == Status::unreachable || p.status == Status::no_visible_landmark) return p;
     if (p.status == Status::found || !have) best = std::move(p);
   }
   if (best.status != Status::found && set.size() > 1)
-    best.detail = fmt::format("no sequence of at most {} commands from [{}] ends inside the goal ({} states expanded)",
-                              bounds_.max_commands, fmt::join(set, ", "), expansions);
+    best.detail = fmt::format("no sequence of at most {} commands from [{}] ends inside the goal ({} states expanded{})",
+                              bounds_.max_commands, fmt::join(set, ", "), expansions,
+                              stopped_by.empty() ? "" : "; search " + stopped_by);
   best.expansions = expansions;
   best.sim_steps = steps;
   best.cache_hits = hits;

@@ -47,6 +47,7 @@ struct Plan {
   double nominal_path_length_m = 0;    // the plan's path, noise off
   double nominal_time_s = 0;
   std::uint64_t expansions = 0;
+  std::string stopped_by;              // no_plan: the bound that ended a search early ("": searched everything)
   std::uint64_t sim_steps = 0;         // control steps simulated by this search (cache misses)
   std::uint64_t cache_hits = 0, cache_misses = 0;
 };
