@@ -1,15 +1,53 @@
 #include "app/output.hpp"
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <stdexcept>
-
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 namespace deixis::app {
+
+bool is_plain_file_name(const std::string& name) {
+  return !name.empty() && name != "." && name != ".." && name.find('/') == std::string::npos &&
+         name.find('\0') == std::string::npos;
+}
+
+void write_new_file(const std::string& path, const std::string& content, const std::string& shown) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(fmt::format("{}: cannot create a file: {}", shown, std::strerror(errno)));
+  auto fail = [&](const char* doing) {
+    const int err = errno;
+    ::close(fd);
+    ::unlink(path.c_str());
+    const char* hint = err == ENOSPC || err == EDQUOT ? " (the disk is full)"
+                       : err == EFBIG                 ? " (the file size limit is reached)"
+                                                      : "";
+    throw std::runtime_error(fmt::format("{}: {}: {}{}", shown, doing, std::strerror(err), hint));
+  };
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      fail("write failed");
+    }
+    p += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) fail("flushing to disk failed");
+  if (::close(fd) != 0) {
+    const int err = errno;
+    ::unlink(path.c_str());
+    throw std::runtime_error(fmt::format("{}: write failed: {}", shown, std::strerror(err)));
+  }
+}
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
@@ -19,20 +57,12 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec)) throw std::runtime_error(fmt::format("{}: folder {} does not exist", path, dir.string()));
   const fs::path tmp = dir / fmt::format(".{}.tmp.{}", target.filename().string(), ::getpid());
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    if (!o) throw std::runtime_error(fmt::format("{}: cannot write in {}", path, dir.string()));
-    o << content;
-    o.flush();
-    if (!o) {
-      o.close();
-      fs::remove(tmp, ec);
-      throw std::runtime_error(fmt::format("{}: write failed (disk full?)", path));
-    }
-  }
+  fs::remove(tmp, ec);  // a leftover of an earlier process with this pid
+  write_new_file(tmp.string(), content, path);
   fs::rename(tmp, target, ec);
   if (ec) {
-    fs::remove(tmp, ec);
+    std::error_code e2;
+    fs::remove(tmp, e2);
     throw std::runtime_error(fmt::format("{}: cannot rename into place: {}", path, ec.message()));
   }
 }

@@ -157,7 +157,7 @@ ResultSet load_db(const std::string& path) {
   rs.source = path;
   rs.kind = "database";
   try {
-    const auto db = store::ResultStore::open_read_only(path);
+    const auto db = store::ResultStore::open_read_only(path, /*verify=*/true);  // a damaged file is an error, not a result
     rs.experiment = db.meta().name;
     rs.config_hash = db.meta().config_hash;
     rs.config_json = db.meta().config_json;

@@ -1,6 +1,8 @@
 #include "store/result_store.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -66,10 +68,38 @@ std::string describe(int rc) {
   }
 }
 
+// Why writing `path` failed when the system can tell: the process's file
+// size limit or a full file system (SQLite reports both as plain I/O errors
+// at times, and errno is gone by the time it returns). "" when neither.
+std::string diagnose_write_failure(const std::string& path) {
+  rlimit lim{};
+  if (::getrlimit(RLIMIT_FSIZE, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY) {
+    // The database, its side files, and the temporary it is built in.
+    for (const auto& f : {path, path + "-wal", path + "-journal", temp_beside(path, "creating")}) {
+      std::error_code ec;
+      const auto size = fs::file_size(f, ec);
+      if (!ec && size + 65536 > lim.rlim_cur)
+        return fmt::format("the file size limit is reached (ulimit -f: {} bytes)", lim.rlim_cur);
+    }
+  }
+  const fs::path p(path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  struct statvfs v {};
+  if (::statvfs(dir.c_str(), &v) == 0 && static_cast<std::uint64_t>(v.f_bavail) * v.f_frsize < 65536)
+    return describe(SQLITE_FULL);
+  return "";
+}
+
 void fail(sqlite3* db, int rc, const std::string& path, std::string_view doing) {
-  const std::string detail = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
-  const std::string msg = fmt::format("{}: {}: {} (sqlite: {})", path, doing, describe(rc), detail);
+  std::string detail = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
   const int primary = rc & 0xff;
+  std::string words = describe(rc);
+  if (primary == SQLITE_IOERR || primary == SQLITE_FULL) {
+    if (auto why = diagnose_write_failure(path); !why.empty()) words = why;
+  } else if (primary == SQLITE_CANTOPEN && db && sqlite3_system_errno(db) != 0) {
+    detail += fmt::format("; {}", std::strerror(sqlite3_system_errno(db)));
+  }
+  const std::string msg = fmt::format("{}: {}: {} (sqlite: {})", path, doing, words, detail);
   if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT) throw NotADeixisDatabase(msg);
   throw StoreError(msg);
 }
@@ -407,11 +437,12 @@ void write_meta_row(ResultStore::Impl& im, const ExperimentMeta& m, const char* 
 // Builds a complete database at `path` (must not exist). The header's
 // application_id is written before WAL is switched on, so it is in the main
 // file from the start and a sniff never needs the WAL.
-void create_file(const std::string& path, const ExperimentMeta& m) {
+// Messages name `shown`: the file the user asked for, not the temporary.
+void create_file(const std::string& path, const ExperimentMeta& m, const std::string& shown) {
   auto im = std::make_unique<ResultStore::Impl>();
-  im->path = path;
+  im->path = shown;
   const int rc = sqlite3_open_v2(path.c_str(), &im->db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr);
-  if (rc != SQLITE_OK) detail::fail(im->db, rc, path, "creating the database");
+  if (rc != SQLITE_OK) detail::fail(im->db, rc, shown, "creating the database");
   sqlite3_extended_result_codes(im->db, 1);
   // A private temporary file until linked into place: no journal or syncs
   // while building it; one fsync at the end (sync_file).
@@ -438,7 +469,7 @@ void create_file(const std::string& path, const ExperimentMeta& m) {
   const int fd = ::open(path.c_str(), O_RDONLY);
   const bool synced = fd >= 0 && ::fsync(fd) == 0;
   if (fd >= 0) ::close(fd);
-  if (!synced) throw StoreError(fmt::format("{}: cannot flush the new database to disk: {}", path, std::strerror(errno)));
+  if (!synced) throw StoreError(fmt::format("{}: cannot flush the new database to disk: {}", shown, std::strerror(errno)));
 }
 
 // Puts a freshly built temporary file at `path` without ever replacing a file
@@ -476,6 +507,48 @@ std::string detail::temp_beside(const std::string& path, const char* what) {
 }
 
 namespace {
+
+// SQLite adds -wal and -shm files beside a WAL database it opens (a reader
+// leaves them). A file we refuse must not get any: those this open added
+// are removed again (a -wal only while empty, so no committed data is lost).
+class SideFiles {
+ public:
+  explicit SideFiles(const std::string& path) : path_(path) {
+    std::error_code ec;
+    had_wal_ = fs::exists(path + "-wal", ec);
+    had_shm_ = fs::exists(path + "-shm", ec);
+  }
+  void remove_added() const {
+    std::error_code ec;
+    const std::string wal = path_ + "-wal";
+    if (had_wal_) return;  // someone else's: their -shm may be in use
+    if (fs::exists(wal, ec)) {
+      if (fs::file_size(wal, ec) != 0 || ec) return;
+      fs::remove(wal, ec);
+    }
+    if (!had_shm_) fs::remove(path_ + "-shm", ec);
+  }
+
+ private:
+  std::string path_;
+  bool had_wal_ = false, had_shm_ = false;
+};
+
+// Runs `fn` on a fresh connection; if it throws, closes it and removes the side files it added.
+template <class Fn>
+std::unique_ptr<ResultStore::Impl> connect_checked(const std::string& path, bool read_only, Fn&& fn) {
+  const SideFiles side(path);
+  std::unique_ptr<ResultStore::Impl> im;
+  try {
+    im = connect(path, read_only);
+    fn(*im);
+  } catch (...) {
+    im.reset();
+    side.remove_added();
+    throw;
+  }
+  return im;
+}
 
 void check_creatable(const std::string& path) {
   const fs::path p(path);
@@ -641,7 +714,7 @@ void Transaction::commit() {
 ResultStore MergeAccess::create_at(const std::string& path, const ExperimentMeta& meta) {
   check_creatable(path);
   try {
-    create_file(path, meta);
+    create_file(path, meta, path);
   } catch (...) {
     remove_db_files(path);
     throw;
@@ -673,7 +746,7 @@ ResultStore ResultStore::open(const std::string& path, const ExperimentMeta& met
     const std::string tmp = temp_beside(path, "creating");
     remove_db_files(tmp);
     try {
-      create_file(tmp, meta);
+      create_file(tmp, meta, path);
     } catch (...) {
       remove_db_files(tmp);
       throw;
@@ -682,9 +755,10 @@ ResultStore ResultStore::open(const std::string& path, const ExperimentMeta& met
   }
   check_existing_file(path);
   sniff(path);
-  auto im = connect(path, false);
-  quick_check(*im);
-  im->load_meta();
+  auto im = connect_checked(path, false, [](Impl& c) {
+    quick_check(c);
+    c.load_meta();
+  });
   if (im->meta.name != meta.name || im->meta.config_hash != meta.config_hash) {
     if (!force)
       throw ExperimentMismatch(fmt::format(
@@ -708,9 +782,10 @@ ResultStore ResultStore::open(const std::string& path, const ExperimentMeta& met
 ResultStore ResultStore::open_read_only(const std::string& path, bool verify) {
   check_existing_file(path);
   sniff(path);
-  auto im = connect(path, true);
-  if (verify) quick_check(*im);
-  im->load_meta();
+  auto im = connect_checked(path, true, [verify](Impl& c) {
+    if (verify) quick_check(c);
+    c.load_meta();
+  });
   return ResultStore(std::move(im));
 }
 
