@@ -206,6 +206,7 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   std::atomic<std::size_t> next_claim{0};
   std::size_t allowed = 0;      // tasks [0, allowed) are marked started (guarded by mu)
   std::size_t claimed = 0;      // highest claim + 1 seen (guarded by mu)
+  std::vector<char> begun(n, 0);  // a worker began task i (guarded by mu)
   bool abort_workers = false;   // the writer failed (guarded by mu)
   bool compute_done = false;
   std::deque<store::TaskRecord> results;
@@ -232,6 +233,7 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
                 cv_writer.notify_one();
                 cv_workers.wait(lock, [&] { return i < allowed || halt(); });
                 if (i >= allowed) return;  // never marked: left for a later run
+                begun[i] = 1;
               }
               auto r = runner.run(*fresh[i]);
               std::lock_guard<std::mutex> lock(mu);
@@ -297,6 +299,18 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   }
   compute.join();
   progress.finish();
+  // Tasks marked started ahead of the workers that none began (a stop): their
+  // attempt is taken back, so a clean stop never counts as a crash.
+  {
+    std::vector<std::string> never;
+    for (std::size_t i = 0; i < allowed; ++i)
+      if (!begun[i]) never.push_back(fresh[i]->id);
+    try {
+      timed([&] { db.unmark_started(never); });
+    } catch (...) {
+      if (!failure && !worker_failure) throw;  // else the first error is the one to report
+    }
+  }
   if (failure) std::rethrow_exception(failure);
   if (worker_failure) std::rethrow_exception(worker_failure);
 

@@ -845,6 +845,18 @@ void ResultStore::mark_started(const std::vector<std::string>& task_ids) {
   tx.commit();
 }
 
+void ResultStore::unmark_started(const std::vector<std::string>& task_ids) {
+  require_writable(*impl_);
+  if (task_ids.empty()) return;
+  Transaction tx(*impl_, true);
+  for (const auto& id : task_ids) {
+    auto& s = impl_->st("UPDATE attempts SET attempts = attempts - 1 WHERE task_id = ?1");
+    s.bind(1, id).run();
+  }
+  impl_->exec("DELETE FROM attempts WHERE attempts <= 0", "writing the database");
+  tx.commit();
+}
+
 std::unordered_map<std::string, int> ResultStore::unfinished_attempts() const {
   std::unordered_map<std::string, int> out;
   auto& s = impl_->st(

@@ -110,6 +110,9 @@ class ResultStore {
   std::unordered_set<std::string> finished_task_ids() const;
   // Adds one attempt to each task (one transaction); call before running them.
   void mark_started(const std::vector<std::string>& task_ids);
+  // Takes back one attempt of each (tasks marked but never begun, e.g. after a
+  // clean stop), so that only a real death counts against a task.
+  void unmark_started(const std::vector<std::string>& task_ids);
   // Attempts recorded for tasks that have no result yet (task_id -> attempts).
   std::unordered_map<std::string, int> unfinished_attempts() const;
   int attempts(const std::string& task_id) const;  // 0 if never started

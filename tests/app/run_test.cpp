@@ -133,9 +133,9 @@ class RunCommand : public ::testing::Test {
     for (std::string l; std::getline(in, l);) out.push_back(l);
     return out;
   }
-  // Waits (bounded) until `db` holds at least `n` tasks.
+  // Waits (bounded, 5 minutes: a slow machine only makes it wait longer) until `db` holds at least `n` tasks.
   static bool wait_for_tasks(const std::string& db, long long n, pid_t pid) {
-    for (int i = 0; i < 3000; ++i) {
+    for (int i = 0; i < 30000; ++i) {
       if (stored_tasks(db) >= n) return true;
       int status;
       if (waitpid(pid, &status, WNOHANG) == pid) return false;  // ended before
@@ -234,6 +234,35 @@ TEST_F(RunCommand, SigtermSavesExitsNonZeroAndResumes) {
   EXPECT_LT(saved, kSmokeTasks);
   const auto r = deixis({"run", kSmoke, "--db", db, "--progress", "none"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(report(db), *baseline_);
+}
+
+TEST_F(RunCommand, SigintSavesExitsNonZeroAndResumes) {
+  const std::string db = dir_ + "/int.db";
+  const auto c = spawn({"run", kSmoke, "--db", db, "--threads", "2", "--progress", "none"},
+                       {{"DEIXIS_TEST_TASK_DELAY_MS", "300"}});
+  ASSERT_TRUE(wait_for_tasks(db, 1, c.pid)) << read_file(c.err_path);
+  const long long before = stored_tasks(db);
+  kill(c.pid, SIGINT);
+  const auto t = wait_for(c);
+  EXPECT_EQ(t.exit_code, 128 + SIGINT) << t.err;
+  EXPECT_NE(t.err.find("interrupted by signal 2"), std::string::npos) << t.err;
+  EXPECT_NE(t.err.find("the same command resumes"), std::string::npos) << t.err;
+  const long long saved = stored_tasks(db);
+  EXPECT_GE(saved, before);  // nothing stored is lost; the tasks in flight were finished and saved
+  EXPECT_LT(saved, kSmokeTasks);
+  {
+    const auto s = store::ResultStore::open_read_only(db, /*verify=*/true);
+    bool interrupted = false;
+    for (const auto& run : s.runs()) interrupted = interrupted || run.status == "interrupted";
+    EXPECT_TRUE(interrupted) << "the run is recorded as interrupted";
+    EXPECT_EQ(s.summary().started_unfinished, 0) << "a clean stop leaves no task marked started";
+  }
+  // Even with --max-attempts 1 no task is blamed for a clean stop.
+  const auto r = deixis({"run", kSmoke, "--db", db, "--progress", "none", "--max-attempts", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(std::to_string(saved) + " skipped"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" 0 crashed"), std::string::npos) << r.out;
   EXPECT_EQ(report(db), *baseline_);
 }
 
