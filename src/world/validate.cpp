@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <set>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -67,12 +68,36 @@ bool check_ring(const Ring& r, const std::string& path, Diagnostics& out) {
   return true;
 }
 
+// Ids (and the environment's name) are one line: they head table rows,
+// terminal lines and messages. They are CSV cells of their own, so they do not
+// start like a spreadsheet formula. The loader already refuses other control
+// characters and invalid UTF-8. `extra` lists characters a kind may not use.
+// Returns what is wrong ("must not ...") or "".
+std::string bad_id(const std::string& id, const char* extra) {
+  if (!id.empty() && std::string_view("=+-@").find(id[0]) != std::string_view::npos)
+    return fmt::format("must not start with '{}' (a spreadsheet would read the CSV cell as a formula)", id[0]);
+  for (char c : id) {
+    if (c == '\n') return "must not contain a line break";
+    if (c == '\t') return "must not contain a tab";
+    for (const char* e = extra; *e; ++e)
+      if (c == *e)
+        return fmt::format("must not contain '{}' (commands name landmarks as approach:L and go_between:L1+L2, "
+                           "separated by ',')", c);
+  }
+  return "";
+}
+
+// Landmark ids are named in commands. (The planner's edge cache keys on that text too.)
+constexpr const char* kLandmarkIdForbidden = ",+";
+
 template <class T>
-void check_ids(const std::vector<T>& v, const std::string& kind, Diagnostics& out) {
+void check_ids(const std::vector<T>& v, const std::string& kind, Diagnostics& out, const char* extra = "") {
   std::set<std::string> seen;
   for (size_t i = 0; i < v.size(); ++i) {
     const std::string path = fmt::format("$.{}[{}].id", kind, i);
     if (v[i].id.empty()) out.push_back({"", 0, 0, path, "id must not be empty"});
+    else if (const auto bad = bad_id(v[i].id, extra); !bad.empty())
+      out.push_back({"", 0, 0, path, fmt::format("{} id {}", kind.substr(0, kind.size() - 1), bad)});
     else if (!seen.insert(v[i].id).second)
       out.push_back({"", 0, 0, path, fmt::format("duplicate {} id '{}'", kind.substr(0, kind.size() - 1), v[i].id)});
   }
@@ -85,6 +110,7 @@ Diagnostics validate(const Environment& env, const ValidationOptions& opt) {
   auto err = [&](std::string path, std::string msg) { out.push_back({"", 0, 0, std::move(path), std::move(msg)}); };
 
   if (env.name.empty()) err("$.name", "name must not be empty");
+  else if (const auto bad = bad_id(env.name, ""); !bad.empty()) err("$.name", "the name " + bad);
   const bool boundary_ok = check_ring(env.boundary, "$.boundary", out);
   std::vector<bool> obstacle_ok(env.obstacles.size(), false);
   for (size_t i = 0; i < env.obstacles.size(); ++i) {
@@ -104,7 +130,7 @@ Diagnostics validate(const Environment& env, const ValidationOptions& opt) {
     }
   }
   check_ids(env.obstacles, "obstacles", out);
-  check_ids(env.landmarks, "landmarks", out);
+  check_ids(env.landmarks, "landmarks", out, kLandmarkIdForbidden);
   check_ids(env.starts, "starts", out);
   check_ids(env.goals, "goals", out);
 
