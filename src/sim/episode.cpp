@@ -308,11 +308,28 @@ EpisodeResult Simulator::run(RobotState s, const std::vector<Command>& commands,
   const double t0 = s.time;
   for (size_t i = 0; i < commands.size(); ++i) {
     r.command_starts.emplace_back(s.x, s.y);
-    const std::uint64_t left = opt.max_steps > r.steps ? opt.max_steps - r.steps : 0;
+    // The episode's budgets bound each command: the steps left, and the
+    // simulated time left as whole control periods.
+    const std::uint64_t by_steps = opt.max_steps > r.steps ? opt.max_steps - r.steps : 0;
+    const double time_left = opt.max_time - (s.time - t0);
+    const double periods_left = time_left > 0 ? std::floor(time_left / profile_.control_period + 1e-9) : 0.0;
+    const std::uint64_t by_time = periods_left < 1e18 ? static_cast<std::uint64_t>(periods_left) : by_steps;
+    const std::uint64_t left = std::min(by_steps, by_time);
     const auto c = run_command(s, commands[i], noise, opt.trace ? &r.trace : nullptr, static_cast<int>(i), left);
     r.steps += c.steps;
     r.path_length_m += c.path_length;
     r.min_clearance_m = std::min(r.min_clearance_m, c.min_clearance);
+    if (c.outcome == Outcome::timeout && c.steps >= left) {  // the episode's budget, not the command's time-out
+      r.outcome = Outcome::timeout;
+      r.detail = by_time < by_steps
+                     ? fmt::format("episode exceeded its {:g} s of simulated time during command {} ({})", opt.max_time,
+                                   i + 1, to_string(commands[i]))
+                     : fmt::format("episode step budget exhausted ({} control periods) during command {} ({})",
+                                   opt.max_steps, i + 1, to_string(commands[i]));
+      r.final_state = s;
+      r.sim_time_s = s.time - t0;
+      return r;
+    }
     if (c.outcome != Outcome::reached) {
       r.outcome = c.outcome;
       r.detail = fmt::format("command {} ({}): {}", i + 1, to_string(commands[i]), c.detail);
@@ -323,7 +340,7 @@ EpisodeResult Simulator::run(RobotState s, const std::vector<Command>& commands,
     ++r.commands_completed;
     if (s.time - t0 > opt.max_time) {
       r.outcome = Outcome::timeout;
-      r.detail = fmt::format("episode exceeded {:.0f} s", opt.max_time);
+      r.detail = fmt::format("episode exceeded its {:g} s of simulated time", opt.max_time);
       r.final_state = s;
       r.sim_time_s = s.time - t0;
       return r;

@@ -73,7 +73,7 @@ TEST(Budgets, TinyStepBudgetEndsEveryExecutionAsTimeoutAndTheSweepFinishes) {
 }
 
 TEST(Budgets, TinyTimeBudgetEndsExecutionsAsTimeout) {
-  // Checked when a command ends (a command itself is bounded by its timeout_s and the steps left).
+  // The time left bounds every command, so no execution runs past it.
   const auto r = run_with("time", "episode:\n  max_time_s: 2\n");
   ASSERT_EQ(r.run.exit_code, 0) << r.run.err;
   const auto db = store::ResultStore::open_read_only(r.db);
@@ -84,7 +84,8 @@ TEST(Budgets, TinyTimeBudgetEndsExecutionsAsTimeout) {
       if (t.plan.status == "found") {
         ++executed;
         EXPECT_EQ(e.outcome, "timeout") << e.detail;
-        EXPECT_NE(e.detail.find("episode exceeded 2 s"), std::string::npos) << e.detail;
+        EXPECT_NE(e.detail.find("episode exceeded its 2 s of simulated time"), std::string::npos) << e.detail;
+        EXPECT_LE(e.sim_time_s, 2.0 + 1e-9) << e.detail;
       }
   EXPECT_GT(executed, 0);
 }

@@ -66,6 +66,21 @@ TEST(Outcomes, EpisodeStepBudget) {
   EXPECT_EQ(r.steps, 7u);
 }
 
+TEST(Outcomes, EpisodeTimeBudgetBindsInsideACommand) {
+  // 1.05 s: the approach is cut after 10 control periods (never past the budget), not when it ends.
+  const Scenario sc(kOutcomes);
+  const auto* s = sc.world->env().find_start("west");
+  sim::Options o;
+  o.noise = false;
+  o.max_time = 1.05;
+  const auto r = sc.sim->run(sim::start_state(*s), {{"approach", {"post"}}}, o, nullptr);
+  EXPECT_EQ(r.outcome, sim::Outcome::timeout);
+  EXPECT_EQ(r.steps, 10u);
+  EXPECT_LE(r.sim_time_s, 1.05);
+  EXPECT_NE(r.detail.find("episode exceeded its 1.05 s of simulated time during command 1"), std::string::npos)
+      << r.detail;
+}
+
 // With the mediator's avoidance switched off the robot drives into the curb.
 const Overrides kReckless = {{"robot.mediator.safety_distance_m", 0},
                              {"robot.mediator.side_distance_m", 0},
