@@ -12,6 +12,7 @@ endif()
 option(DEIXIS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DEIXIS_BUILD_BENCH "Build the Google Benchmark suites" ON)
 option(DEIXIS_WERROR "Treat warnings as errors" OFF)
+option(DEIXIS_FUZZ "Build the libFuzzer loader target fuzz/ with ASan and UBSan (clang; scripts/fuzz)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
@@ -32,6 +33,16 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(DEIXIS_WERROR)
   add_compile_options(-Werror)
+endif()
+if(DEIXIS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DEIXIS_FUZZ needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  # Every module is instrumented (coverage, ASan, UBSan); a UBSan report is fatal.
+  # Assertions stay on (no NDEBUG) and libstdc++ checks its bounds.
+  add_compile_options(-O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=all -D_GLIBCXX_ASSERTIONS)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Code version recorded in every result set.
@@ -92,4 +103,7 @@ endif()
 if(DEIXIS_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(DEIXIS_FUZZ)
+  add_subdirectory(fuzz)
 endif()
