@@ -7,8 +7,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
+#include <yaml-cpp/eventhandler.h>
 
 namespace deixis::load::detail {
 
@@ -16,6 +18,9 @@ namespace {
 constexpr int kMaxFlowDepth = 64;      // [[[[...: yaml-cpp recurses per level
 constexpr int kMaxIndentColumn = 400;  // deep block nesting needs deep indentation
 constexpr size_t kMaxFileBytes = 64u << 20;
+// The tree as the readers walk it, aliases expanded: deeper than the prescan
+// allows written out means an alias inside the node it names (a cycle).
+constexpr int kMaxTreeDepth = 2 * kMaxIndentColumn;
 }  // namespace
 
 Pos pos_of(const YAML::Node& n) {
@@ -126,6 +131,94 @@ bool prescan(Ctx& ctx, const std::string& text) {
   }
   return true;
 }
+// Walks every document's events without building nodes: LoadAll's loop with
+// a progress check.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& m) override { start = m, first = {}, events = 0, null = true; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { note(m, true); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { note(m, false); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t, const std::string&) override { note(m, false); }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(m, false);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    note(m, false);
+  }
+  void OnMapEnd() override {}
+
+  YAML::Mark start, first;  // where the document starts, and its first node
+  int events = 0;
+  bool null = true;  // the document is one null node
+
+ private:
+  void note(const YAML::Mark& m, bool is_null) {
+    if (events++ == 0) first = m, null = is_null;
+    else null = false;
+  }
+};
+
+Pos pos_of_mark(const YAML::Mark& m) {
+  return {m.line >= 0 ? m.line + 1 : 1, m.column >= 0 ? m.column + 1 : 1};
+}
+
+// True (and reported) when a document after the first has content, or when
+// the parser stops making progress (a stray token it never consumes).
+bool later_documents(Ctx& ctx, const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentCounter docs;
+  int previous_start = -1;
+  for (int n = 0; parser.HandleNextDocument(docs); ++n) {
+    if (docs.start.pos == previous_start) {
+      const char c = docs.start.pos >= 0 && static_cast<size_t>(docs.start.pos) < text.size() ? text[docs.start.pos] : '?';
+      ctx.error(pos_of_mark(docs.start), "$",
+                fmt::format("malformed YAML: unexpected '{}' outside a [list] or {{mapping}}", c));
+      return true;
+    }
+    previous_start = docs.start.pos;
+    if (n > 0 && !docs.null) {
+      ctx.error(pos_of_mark(docs.first), "$", "a second YAML document ('---'): a file holds exactly one");
+      return true;
+    }
+  }
+  return false;
+}
+
+// Aliases (*name) repeat a node without copying it, so a short file can name a
+// node millions of times (nested aliases double per level) or contain itself.
+// Readers walk the tree with aliases expanded: bound that walk by the file's size.
+class ExpansionCheck {
+ public:
+  ExpansionCheck(Ctx& ctx, size_t budget) : ctx_(ctx), budget_(budget) {}
+  bool walk(const YAML::Node& n, int depth) {
+    if (depth >= kMaxTreeDepth && (n.IsSequence() || n.IsMap())) {
+      ctx_.error(n, "$", fmt::format("nesting deeper than {} levels through aliases: an alias inside the node it names?",
+                                     kMaxTreeDepth));
+      return false;
+    }
+    if (++visited_ > budget_) {
+      ctx_.error(n, "$", fmt::format("aliases expand this file to more than {} nodes: write the repeated parts out "
+                                     "or alias fewer of them", budget_));
+      return false;
+    }
+    if (n.IsSequence()) {
+      for (auto it = n.begin(); it != n.end(); ++it)
+        if (!walk(*it, depth + 1)) return false;
+    } else if (n.IsMap()) {
+      for (auto it = n.begin(); it != n.end(); ++it)
+        if (!walk(it->first, depth + 1) || !walk(it->second, depth + 1)) return false;
+    }
+    return true;
+  }
+
+ private:
+  Ctx& ctx_;
+  size_t budget_;
+  size_t visited_ = 0;
+};
 }  // namespace
 
 std::optional<YAML::Node> parse_text(Ctx& ctx, const std::string& text) {
@@ -136,14 +229,11 @@ std::optional<YAML::Node> parse_text(Ctx& ctx, const std::string& text) {
   if (!prescan(ctx, text)) return std::nullopt;
   YAML::Node root;
   try {
-    // LoadAll, not Load: Load silently drops every document after the first.
-    const std::vector<YAML::Node> docs = YAML::LoadAll(text);
-    if (!docs.empty()) root = docs[0];
-    for (size_t i = 1; i < docs.size(); ++i)
-      if (!docs[i].IsNull()) {
-        ctx.error(docs[i], "$", "a second YAML document ('---'): a file holds exactly one");
-        return std::nullopt;
-      }
+    // Not YAML::LoadAll: it loops forever on a ',' that starts a document (yaml-cpp
+    // 0.7, issue #1040). Load reads the first document only; the others are only
+    // counted, and must be empty ('---' alone).
+    if (later_documents(ctx, text)) return std::nullopt;
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     ctx.error({e.mark.line >= 0 ? e.mark.line + 1 : 1, e.mark.column >= 0 ? e.mark.column + 1 : 1}, "$",
               fmt::format("malformed YAML: {}", e.msg));
@@ -160,6 +250,9 @@ std::optional<YAML::Node> parse_text(Ctx& ctx, const std::string& text) {
     ctx.error(root, "$", fmt::format("expected a mapping at the top level, got {}", describe_type(root)));
     return std::nullopt;
   }
+  // Written out, a node takes at least a character or two: far more nodes than
+  // characters can only come from aliases.
+  if (!ExpansionCheck(ctx, std::max<size_t>(100000, 4 * text.size())).walk(root, 0)) return std::nullopt;
   ctx.remember("$", root);
   return root;
 }
