@@ -30,6 +30,9 @@ namespace {
 constexpr int kMaxRepetitions = 100000;
 constexpr int kMaxTraces = 100;              // traces kept per task: they are big
 constexpr std::size_t kMaxSweepPoints = 100000;
+// Tasks of one experiment: the loader and `deixis run` hold them all in memory
+// (about 200 bytes each); a 10 kB file could otherwise name billions.
+constexpr double kMaxTasks = 1000000;
 
 std::string suggest(const std::string& word, const std::vector<std::string>& known) {
   std::string best;
@@ -510,8 +513,28 @@ ExperimentCheck finish(Ctx& ctx, std::optional<YAML::Node> root, const std::stri
     read_spec(ctx, *root, stem, opt, spec);
     if (!ctx.failed()) {
       try {
-        const auto tasks = experiment::expand(spec, experiment::sweep_points(spec));
-        if (tasks.empty()) ctx.error(*root, "$", "the experiment expands to no tasks (no start-goal pairs)");
+        const auto points = experiment::sweep_points(spec);
+        // Counted first (the filter of experiment::expand): expanding a sweep grid
+        // times every start-goal pair could take all memory before failing.
+        auto wanted = [](const std::vector<std::string>& only, const std::string& id) {
+          return only.empty() || std::find(only.begin(), only.end(), id) != only.end();
+        };
+        double pairs = 0;
+        for (const auto& env : spec.environments) {
+          double s = 0, g = 0;
+          for (const auto& x : env.starts) s += wanted(spec.starts, x.id);
+          for (const auto& x : env.goals) g += wanted(spec.goals, x.id);
+          pairs += s * g;
+        }
+        const double sets = static_cast<double>(spec.primitive_sets.size());
+        const double count = static_cast<double>(points.size()) * pairs * sets;
+        if (count > kMaxTasks) {
+          ctx.error(*root, "$", fmt::format("the experiment expands to {:.0f} tasks ({} sweep points x {:.0f} start-goal "
+                                            "pairs x {:.0f} primitive sets), more than {:.0f}: split it into several "
+                                            "experiments", count, points.size(), pairs, sets, kMaxTasks));
+        } else if (experiment::expand(spec, points).empty()) {
+          ctx.error(*root, "$", "the experiment expands to no tasks (no start-goal pairs)");
+        }
       } catch (const std::exception& e) {
         ctx.error(*root, "$", e.what());
       }

@@ -136,5 +136,39 @@ TEST(FuzzFindings, ModestAliasesStillLoad) {
   EXPECT_EQ(c.env->goals[1].radius, 2.0);
 }
 
+// --- the experiment's size --------------------------------------------------------
+
+// Was: the loader expanded every task to check there was one (12.7 GB and more
+// than 5 minutes for a 10 kB file of 56 million tasks); now the tasks are counted.
+TEST(FuzzFindings, ExperimentOfMillionsOfTasksIsAnErrorBeforeExpanding) {
+  const auto file = test::source_path("tests/data/fuzz/huge_sweep.yaml");
+  const auto c = check_experiment_file(file, checkout());
+  EXPECT_FALSE(c.spec);
+  ASSERT_EQ(c.problems.size(), 1u) << join_lines(c.problems);
+  const auto& p = c.problems[0];
+  EXPECT_EQ(p.file, file);
+  EXPECT_EQ(p.line, 5) << p.str();
+  EXPECT_EQ(p.path, "$") << p.str();
+  for (const std::string w : {"2160000 tasks", "10000 sweep points", "72 start-goal pairs", "3 primitive sets",
+                              "more than 1000000"})
+    EXPECT_NE(p.message.find(w), std::string::npos) << "'" << w << "' missing: " << p.str();
+}
+
+// The count honours starts: and goals: as the expansion does: the same grid over
+// one pair and one set is 10000 tasks, and loads.
+TEST(FuzzFindings, TaskCountFollowsTheSelectedPairs) {
+  std::string text = test::read_file(test::source_path("tests/data/fuzz/huge_sweep.yaml"));
+  text.replace(text.find("environments: ["), std::string("environments: [living_room, office_suite, planetary_rock_field]").size(),
+               "environments: [living_room]");
+  text.replace(text.find("primitive_sets: ["), std::string("primitive_sets: [approach_only, paper, full]").size(),
+               "primitive_sets: [approach_only]");
+  const auto env = check_environment_file(test::source_path("environments/living_room.yaml"));
+  ASSERT_TRUE(env.env);
+  text += "starts: [" + env.env->starts[0].id + "]\ngoals: [" + env.env->goals[0].id + "]\n";
+  const auto c = check_experiment_text(text, "t.yaml", checkout());
+  ASSERT_TRUE(c.spec) << join_lines(c.problems);
+  EXPECT_EQ(c.spec->sweep.size(), 2u);
+}
+
 }  // namespace
 }  // namespace deixis::load
