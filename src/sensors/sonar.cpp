@@ -17,6 +17,30 @@ double wrap_2pi(double a) {
   if (a >= kTwoPi) a -= kTwoPi;
   return a;
 }
+// Squared distance from the robot (the origin) to the nearest point of the
+// wall A + t d, t in [0, 1], inside the wedge from direction u0
+// counter-clockwise to u1 (narrower than 180 degrees): clipped to the two
+// half-planes cross(u0, P) >= 0 and cross(P, u1) >= 0. +inf when none of it is inside.
+double nearest2_in_wedge(double ax, double ay, double dx, double dy, double u0x, double u0y, double u1x, double u1y) {
+  double t0 = 0, t1 = 1;
+  auto clip = [&](double f0, double df) {  // keep f0 + t df >= 0
+    if (df == 0) {
+      if (f0 < 0) t1 = -1;
+      return;
+    }
+    const double t = -f0 / df;
+    if (df > 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+  };
+  clip(geo::cross(u0x, u0y, ax, ay), geo::cross(u0x, u0y, dx, dy));
+  clip(geo::cross(ax, ay, u1x, u1y), geo::cross(dx, dy, u1x, u1y));
+  if (t0 > t1) return std::numeric_limits<double>::infinity();
+  const double len2 = dx * dx + dy * dy;
+  const double tf = len2 > 0 ? std::clamp(-(ax * dx + ay * dy) / len2, t0, t1) : t0;
+  const double px = ax + tf * dx, py = ay + tf * dy;
+  return px * px + py * py;
+}
+
 // True when direction a lies in the cone centred on c with half-width h.
 bool in_cone(double a, double c, double h) { return std::abs(wrap_pi(a - c)) <= h + 1e-12; }
 }  // namespace
@@ -195,30 +219,11 @@ void SonarRing::scan_exact(const geo::WallIndex& walls, double x, double y, doub
 }
 
 void SonarRing::add_wall_clipped(double ax, double ay, double bx, double by, double* bin2) const {
-  // Every bin, clipped exactly: t in [0,1] with cross(u0, P) >= 0 and cross(P, u1) >= 0.
   const int nb = static_cast<int>(edge_ux_.size());
-  const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
   for (int b = 0; b < nb; ++b) {
-    if (bin_sensor_count_[b] == 0) continue;
     const int e = b + 1 == nb ? 0 : b + 1;
-    double t0 = 0, t1 = 1;
-    auto clip = [&](double f0, double df) {  // keep f0 + t df >= 0
-      if (df == 0) {
-        if (f0 < 0) t1 = -1;
-        return;
-      }
-      const double t = -f0 / df;
-      if (df > 0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-    };
-    if (nb > 1) {
-      clip(geo::cross(edge_ux_[b], edge_uy_[b], ax, ay), geo::cross(edge_ux_[b], edge_uy_[b], dx, dy));
-      clip(geo::cross(ax, ay, edge_ux_[e], edge_uy_[e]), geo::cross(dx, dy, edge_ux_[e], edge_uy_[e]));
-    }
-    if (t0 > t1) continue;
-    const double tf = len2 > 0 ? std::clamp(-(ax * dx + ay * dy) / len2, t0, t1) : t0;
-    const double px = ax + tf * dx, py = ay + tf * dy;
-    bin2[b] = std::min(bin2[b], px * px + py * py);
+    bin2[b] = std::min(bin2[b], nearest2_in_wedge(ax, ay, bx - ax, by - ay, edge_ux_[b], edge_uy_[b], edge_ux_[e],
+                                                  edge_uy_[e]));
   }
 }
 
@@ -244,26 +249,8 @@ void SonarRing::scan_reference(const std::vector<geo::Segment>& walls, double x,
     const double lo = heading + sensor_angle_[i] - h, hi = heading + sensor_angle_[i] + h;
     const double ux0 = std::cos(lo), uy0 = std::sin(lo), ux1 = std::cos(hi), uy1 = std::sin(hi);
     double best2 = R * R;
-    for (const auto& w : walls) {
-      const double ax = w.ax - x, ay = w.ay - y, dx = w.bx - w.ax, dy = w.by - w.ay;
-      double t0 = 0, t1 = 1;
-      auto clip = [&](double f0, double df) {  // keep f0 + t df >= 0
-        if (df == 0) {
-          if (f0 < 0) t1 = -1;
-          return;
-        }
-        const double t = -f0 / df;
-        if (df > 0) t0 = std::max(t0, t);
-        else t1 = std::min(t1, t);
-      };
-      clip(geo::cross(ux0, uy0, ax, ay), geo::cross(ux0, uy0, dx, dy));
-      clip(geo::cross(ax, ay, ux1, uy1), geo::cross(dx, dy, ux1, uy1));
-      if (t0 > t1) continue;
-      const double len2 = dx * dx + dy * dy;
-      const double tf = len2 > 0 ? std::clamp(-(ax * dx + ay * dy) / len2, t0, t1) : t0;
-      const double px = ax + tf * dx, py = ay + tf * dy;
-      best2 = std::min(best2, px * px + py * py);
-    }
+    for (const auto& w : walls)
+      best2 = std::min(best2, nearest2_in_wedge(w.ax - x, w.ay - y, w.bx - w.ax, w.by - w.ay, ux0, uy0, ux1, uy1));
     out.range[i] = std::max(cfg_.min_range, std::sqrt(best2));
   }
 }
