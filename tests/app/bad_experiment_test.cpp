@@ -36,14 +36,6 @@ struct BadCase {
   std::string words;                                 // part of the message
 };
 
-std::vector<std::string> entries(const std::string& dir) {
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) out.push_back(fs::relative(e.path(), dir).string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += x + "\n";
@@ -81,19 +73,19 @@ TEST_P(BadExperiment, IsALocatedErrorExitOneAndWritesNothing) {
   const std::string work = temp_dir("bad-exp-cwd");
   auto r = run_deixis_with({"run", exp, "--catalog", kCatalog, "--progress", "none"}, in_dir(work));
   expect_located(r, "run");
-  EXPECT_TRUE(entries(work).empty()) << "run wrote into its working folder:\n" << joined(entries(work));
+  EXPECT_TRUE(folder_listing(work).empty()) << "run wrote into its working folder:\n" << joined(folder_listing(work));
   // An explicit database.
   r = run_deixis_with({"run", exp, "--catalog", kCatalog, "--db", work + "/x.db", "--progress", "none"}, in_dir(work));
   expect_located(r, "run --db");
-  EXPECT_TRUE(entries(work).empty()) << joined(entries(work));
+  EXPECT_TRUE(folder_listing(work).empty()) << joined(folder_listing(work));
   // A dry run checks the same way.
   r = run_deixis_with({"run", exp, "--catalog", kCatalog, "--dry-run"}, in_dir(work));
   expect_located(r, "run --dry-run");
   // validate: the same located problem.
   r = run_deixis_with({"validate", exp, "--catalog", kCatalog}, in_dir(work));
   expect_located(r, "validate");
-  EXPECT_TRUE(entries(work).empty()) << joined(entries(work));
-  EXPECT_EQ(entries(edir), std::vector<std::string>{"exp.yaml"});
+  EXPECT_TRUE(folder_listing(work).empty()) << joined(folder_listing(work));
+  EXPECT_EQ(folder_listing(edir), std::vector<std::string>{"exp.yaml"});
   EXPECT_FALSE(fs::exists(fs::path(edir).parent_path() / "evil.db"));
 }
 
@@ -170,13 +162,13 @@ TEST(BadExperimentParam, BadCommandLineParametersWriteNothing) {
     EXPECT_EQ(r.exit_code, 1) << p << "\n" << r.err;
     EXPECT_EQ(r.err.rfind("--param: " + std::string(p).substr(0, std::string(p).find('=')) + ": ", 0), 0u)
         << p << "\n" << r.err;
-    EXPECT_TRUE(entries(work).empty()) << p << "\n" << joined(entries(work));
+    EXPECT_TRUE(folder_listing(work).empty()) << p << "\n" << joined(folder_listing(work));
   }
   for (const char* p : {"robot.max_speed=nan", "robot.max_speed=fast", "robot.max_speed"}) {
     const auto r = run_deixis_with({"run", exp, "--catalog", kCatalog, "--param", p, "--progress", "none"}, in_dir(work));
     EXPECT_EQ(r.exit_code, 2) << p << "\n" << r.err;
     EXPECT_NE(r.err.find("robot.max_speed"), std::string::npos) << p << "\n" << r.err;
-    EXPECT_TRUE(entries(work).empty()) << p << "\n" << joined(entries(work));
+    EXPECT_TRUE(folder_listing(work).empty()) << p << "\n" << joined(folder_listing(work));
   }
 }
 
@@ -190,7 +182,7 @@ TEST(BadExperimentParam, SeveralProblemsAreAllReported) {
   const auto r = run_deixis_with({"run", exp, "--catalog", kCatalog, "--progress", "none"}, in_dir(work));
   EXPECT_EQ(r.exit_code, 1);
   for (const char* k : {":2:", ":3:", ":4:", ":6:"}) EXPECT_NE(r.err.find(exp + k), std::string::npos) << k << "\n" << r.err;
-  EXPECT_TRUE(entries(work).empty());
+  EXPECT_TRUE(folder_listing(work).empty());
 }
 
 }  // namespace

@@ -46,13 +46,6 @@ namespace fs = std::filesystem;
 const std::string kSmoke = source_path("experiments/smoke.yaml");
 constexpr int kSmokeTasks = 8;
 
-std::vector<std::string> listing(const std::string& dir) {
-  std::vector<std::string> out;
-  std::error_code ec;
-  for (const auto& e : fs::recursive_directory_iterator(dir, ec)) out.push_back(fs::relative(e.path(), dir).string());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += "  " + x + "\n";
@@ -223,7 +216,7 @@ TEST_F(StorageFaults, DatabaseInAMissingFolderIsRefusedAndNoFolderIsMade) {
   r = run_deixis({"report", db, "--out", work_ + "/report"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
-  EXPECT_TRUE(listing(work_).empty()) << joined(listing(work_));
+  EXPECT_TRUE(folder_listing(work_).empty()) << joined(folder_listing(work_));
 }
 
 TEST_F(StorageFaults, DatabasePathThatIsAFolderIsRefusedAndTheFolderIsLeftAlone) {
@@ -336,7 +329,7 @@ TEST_F(StorageFaults, ForeignAndCorruptDatabasesAreRefusedByEveryCommandAndLeftA
     EXPECT_EQ(r.exit_code, 2) << r.err;
     // Nothing changed, nothing added (no report folder, no merged database, no SQLite side files).
     EXPECT_EQ(read_file(path), b.bytes);
-    EXPECT_EQ(listing(dir), std::vector<std::string>{b.name}) << joined(listing(dir));
+    EXPECT_EQ(folder_listing(dir), std::vector<std::string>{b.name}) << joined(folder_listing(dir));
   }
 }
 
@@ -486,13 +479,13 @@ TEST_P(FullDisk, ADatabaseThatCannotBeCreatedLeavesNothing) {
   ChildOptions opt;
   if (GetParam() == "tmpfs") fill(dir_here_);
   else opt.max_file_bytes = 4096;  // smaller than an empty database
-  const auto before = listing(dir_here_);
+  const auto before = folder_listing(dir_here_);
   const auto r = run_smoke(dir_here_ + "/smoke.db", opt);
   EXPECT_EQ(r.signal, 0);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find(dir_here_ + "/smoke.db"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(words()), std::string::npos) << r.err;
-  EXPECT_EQ(listing(dir_here_), before) << joined(listing(dir_here_));
+  EXPECT_EQ(folder_listing(dir_here_), before) << joined(folder_listing(dir_here_));
 }
 
 TEST_P(FullDisk, AReportThatDoesNotFitLeavesTheOldOneAsItWas) {
@@ -519,7 +512,7 @@ TEST_P(FullDisk, AReportThatDoesNotFitLeavesTheOldOneAsItWas) {
   // A new report folder on the full disk: not left behind either.
   r = run_deixis_with({"report", *db_, "--out", dir_here_ + "/new/report"}, opt);
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(snapshot(dir_here_), before) << joined(listing(dir_here_));
+  EXPECT_EQ(snapshot(dir_here_), before) << joined(folder_listing(dir_here_));
   release();
   // With space again it is written.
   EXPECT_EQ(episodes_of(*db_, out), *episodes_);

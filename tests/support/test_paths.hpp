@@ -16,6 +16,8 @@ std::string deixis_binary();                     // the built CLI
 std::string temp_dir(const std::string& tag);
 std::string write_temp_file(const std::string& dir, const std::string& name, const std::string& content);
 std::string read_file(const std::string& path);
+// Every path under dir, relative to it, sorted (empty when dir is missing).
+std::vector<std::string> folder_listing(const std::string& dir);
 
 struct RunResult {
   int exit_code = -1;  // -1 when killed by a signal
