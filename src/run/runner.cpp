@@ -155,6 +155,22 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
     else if (a > 0) suspects.push_back(&t);
     else fresh.push_back(&t);
   }
+  // Lanes: with T threads, consecutive claims come from T far-apart stretches
+  // of the task order (round robin over T contiguous chunks). Neighbouring
+  // tasks share a start, so threads taking them together kept waiting for the
+  // edges each other was simulating (bench: a fifth of the thread time); far
+  // apart, they mostly plan in different environments. Results do not depend
+  // on the order.
+  if (s.threads > 1 && fresh.size() > 1) {
+    const std::size_t lanes = static_cast<std::size_t>(s.threads);
+    const std::size_t chunk = (fresh.size() + lanes - 1) / lanes;
+    std::vector<const experiment::Task*> order;
+    order.reserve(fresh.size());
+    for (std::size_t r = 0; r < chunk; ++r)
+      for (std::size_t k = 0; k < lanes; ++k)
+        if (k * chunk + r < fresh.size()) order.push_back(fresh[k * chunk + r]);
+    fresh = std::move(order);
+  }
   // Innocent bystanders of an earlier crash (fewest attempts) first.
   std::stable_sort(suspects.begin(), suspects.end(),
                    [&](const auto* a, const auto* b) { return attempts[a->id] < attempts[b->id]; });
