@@ -200,9 +200,10 @@ void SonarRing::scan_exact(const geo::WallIndex& walls, double x, double y, doub
         t_out = 1;
         r2_out = bx * bx + by * by;
       } else {
-        // Where the wall crosses edge e; clamped onto the wall, so a wall
-        // lying along the edge (0 / 0 here) still gives one of its own points.
-        t_out = std::clamp(-geo::cross(ux, uy, ax, ay) / geo::cross(ux, uy, dx, dy), t_in, 1.0);
+        // Where the wall crosses edge e; kept on the wall and past t_in, so a
+        // wall lying along the edge (0 / 0 here: NaN) still gives one of its own points.
+        const double t = -geo::cross(ux, uy, ax, ay) / geo::cross(ux, uy, dx, dy);
+        t_out = t >= t_in ? std::min(t, 1.0) : t_in;
         const double px = ax + t_out * dx, py = ay + t_out * dy;
         r2_out = px * px + py * py;
       }
