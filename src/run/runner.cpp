@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <ctime>
 #include <deque>
@@ -155,22 +156,6 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
     else if (a > 0) suspects.push_back(&t);
     else fresh.push_back(&t);
   }
-  // Lanes: with T threads, consecutive claims come from T far-apart stretches
-  // of the task order (round robin over T contiguous chunks). Neighbouring
-  // tasks share a start, so threads taking them together kept waiting for the
-  // edges each other was simulating (bench: a fifth of the thread time); far
-  // apart, they mostly plan in different environments. Results do not depend
-  // on the order.
-  if (s.threads > 1 && fresh.size() > 1) {
-    const std::size_t lanes = static_cast<std::size_t>(s.threads);
-    const std::size_t chunk = (fresh.size() + lanes - 1) / lanes;
-    std::vector<const experiment::Task*> order;
-    order.reserve(fresh.size());
-    for (std::size_t r = 0; r < chunk; ++r)
-      for (std::size_t k = 0; k < lanes; ++k)
-        if (k * chunk + r < fresh.size()) order.push_back(fresh[k * chunk + r]);
-    fresh = std::move(order);
-  }
   // Innocent bystanders of an earlier crash (fewest attempts) first.
   std::stable_sort(suspects.begin(), suspects.end(),
                    [&](const auto* a, const auto* b) { return attempts[a->id] < attempts[b->id]; });
@@ -212,43 +197,117 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
     show();
   }
 
-  // 3. The rest in parallel. Workers claim tasks in order and may only run a
-  // task the writer has marked started; the writer marks a few ahead.
+  // 3. The rest in parallel, scheduled by group: the tasks of one
+  // (environment, sweep point) share a planner edge cache, and two threads
+  // planning in one group keep waiting for the edges each other is simulating
+  // (bench.yaml: a fifth of the thread time). So a worker stays in its group,
+  // moves to the largest group no other worker is in when its own runs out,
+  // and only when none is left joins the largest one still open, taking its
+  // tasks from the back (other starts, other edges). A task runs only once the
+  // writer has marked it started (crash accounting): the writer marks the next
+  // few at each worker's end of its group, and any task a worker is waiting
+  // for. Results do not depend on the schedule.
   const std::size_t n = stopping(stop) ? 0 : fresh.size();
-  const std::size_t lookahead = static_cast<std::size_t>(s.threads);
   const std::size_t batch = opt.batch_tasks ? opt.batch_tasks : std::max<std::size_t>(4, 2 * s.threads);
+  constexpr std::size_t mark_ahead = 2;  // tasks marked ahead at each worker's end of its group
+  struct Lane {
+    std::deque<std::size_t> open;  // indices into fresh, not yet claimed
+    int front = 0, back = 0;       // workers taking from each end
+  };
+  std::vector<Lane> lanes;
+  {
+    std::unordered_map<std::size_t, std::size_t> lane_of;  // env * points + point -> lane
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t key = fresh[i]->env * points.size() + fresh[i]->point;
+      auto [it, added] = lane_of.emplace(key, lanes.size());
+      if (added) lanes.emplace_back();
+      lanes[it->second].open.push_back(i);
+    }
+  }
+  enum Mark : char { unmarked, marking, marked };
   std::mutex mu;
   std::condition_variable cv_workers, cv_writer;
-  std::atomic<std::size_t> next_claim{0};
-  std::size_t allowed = 0;      // tasks [0, allowed) are marked started (guarded by mu)
-  std::size_t claimed = 0;      // highest claim + 1 seen (guarded by mu)
-  std::vector<char> begun(n, 0);  // a worker began task i (guarded by mu)
-  bool abort_workers = false;   // the writer failed (guarded by mu)
+  std::vector<char> mark(n, unmarked);  // guarded by mu
+  std::vector<char> begun(n, 0);        // a worker began task i (guarded by mu)
+  std::vector<std::size_t> wanted;      // claimed but not yet marked (guarded by mu)
+  bool need_mark = false;               // a claim moved a lane's end (guarded by mu)
+  bool abort_workers = false;           // the writer failed (guarded by mu)
   bool compute_done = false;
   std::deque<store::TaskRecord> results;
 
   auto halt = [&] { return stopping(stop) || abort_workers; };
+  // The next task of a worker in `lane` (or none), under mu.
+  struct Seat {
+    std::size_t lane = SIZE_MAX;
+    bool from_back = false;
+  };
+  auto claim = [&](Seat& seat) -> std::size_t {
+    if (seat.lane != SIZE_MAX && lanes[seat.lane].open.empty()) {
+      (seat.from_back ? lanes[seat.lane].back : lanes[seat.lane].front) -= 1;
+      seat.lane = SIZE_MAX;
+    }
+    if (seat.lane == SIZE_MAX) {
+      std::size_t best = SIZE_MAX;
+      bool best_free = false;
+      for (std::size_t k = 0; k < lanes.size(); ++k) {
+        const Lane& l = lanes[k];
+        if (l.open.empty()) continue;
+        const bool free = l.front + l.back == 0;
+        if (best == SIZE_MAX || (free && !best_free) ||
+            (free == best_free && l.open.size() > lanes[best].open.size()))
+          best = k, best_free = free;
+      }
+      if (best == SIZE_MAX) return SIZE_MAX;
+      seat.lane = best;
+      seat.from_back = lanes[best].front > 0;
+      (seat.from_back ? lanes[best].back : lanes[best].front) += 1;
+    }
+    auto& open = lanes[seat.lane].open;
+    const std::size_t i = seat.from_back ? open.back() : open.front();
+    seat.from_back ? open.pop_back() : open.pop_front();
+    return i;
+  };
+  // What the writer should mark now, under mu: waited-for tasks, then the next
+  // few at each occupied end of a lane.
+  auto take_marks = [&] {
+    std::vector<std::size_t> out;
+    auto add = [&](std::size_t i) {
+      if (mark[i] == unmarked) mark[i] = marking, out.push_back(i);
+    };
+    for (std::size_t i : wanted) add(i);
+    wanted.clear();
+    for (const Lane& l : lanes) {
+      const std::size_t m = l.open.size();
+      if (l.front > 0)
+        for (std::size_t j = 0; j < std::min(m, mark_ahead); ++j) add(l.open[j]);
+      if (l.back > 0)
+        for (std::size_t j = 0; j < std::min(m, mark_ahead); ++j) add(l.open[m - 1 - j]);
+    }
+    need_mark = false;
+    return out;
+  };
+
   std::exception_ptr worker_failure;
   std::thread compute([&] {
     try {
     tbb::task_arena arena(s.threads);
     arena.execute([&] {
       tbb::parallel_for(
-          tbb::blocked_range<std::size_t>(0, n, 1),
-          [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t k = range.begin(); k != range.end(); ++k) {
-              {
-                std::lock_guard<std::mutex> lock(mu);
-                if (halt()) return;
-              }
-              const std::size_t i = next_claim.fetch_add(1);
-              if (i >= n) return;
+          tbb::blocked_range<std::size_t>(0, static_cast<std::size_t>(s.threads), 1),
+          [&](const tbb::blocked_range<std::size_t>&) {
+            Seat seat;
+            for (;;) {
+              std::size_t i;
               {
                 std::unique_lock<std::mutex> lock(mu);
-                claimed = std::max(claimed, i + 1);
+                if (halt()) return;
+                i = claim(seat);
+                if (i == SIZE_MAX) return;
+                if (mark[i] == unmarked) wanted.push_back(i);
+                need_mark = true;
                 cv_writer.notify_one();
-                cv_workers.wait(lock, [&] { return i < allowed || halt(); });
-                if (i >= allowed) return;  // never marked: left for a later run
+                cv_workers.wait(lock, [&] { return mark[i] == marked || halt(); });
+                if (halt() || mark[i] != marked) return;  // left for a later run
                 begun[i] = 1;
               }
               auto r = runner.run(*fresh[i]);
@@ -272,29 +331,27 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   Clock::time_point oldest{};
   try {
     for (;;) {
-      std::vector<std::string> to_mark;
+      std::vector<std::size_t> to_mark;
       bool done_now = false;
       {
         std::unique_lock<std::mutex> lock(mu);
-        cv_writer.wait_for(lock, std::chrono::milliseconds(200), [&] {
-          return !results.empty() || compute_done || (allowed < n && allowed < claimed + lookahead && !halt());
-        });
+        cv_writer.wait_for(lock, std::chrono::milliseconds(200),
+                           [&] { return !results.empty() || compute_done || (need_mark && !halt()); });
         while (!results.empty()) {
           if (pending.empty()) oldest = Clock::now();
           pending.push_back(std::move(results.front()));
           results.pop_front();
         }
-        if (!halt() && allowed < n && allowed < claimed + lookahead) {
-          const std::size_t upto = std::min(n, claimed + 2 * lookahead);
-          for (std::size_t i = allowed; i < upto; ++i) to_mark.push_back(fresh[i]->id);
-        }
+        if (!halt() && need_mark) to_mark = take_marks();
         done_now = compute_done && results.empty();
         if (halt()) cv_workers.notify_all();
       }
       if (!to_mark.empty()) {
-        timed([&] { db.mark_started(to_mark); });
+        std::vector<std::string> ids;
+        for (std::size_t i : to_mark) ids.push_back(fresh[i]->id);
+        timed([&] { db.mark_started(ids); });
         std::lock_guard<std::mutex> lock(mu);
-        allowed += to_mark.size();
+        for (std::size_t i : to_mark) mark[i] = marked;
         cv_workers.notify_all();
       }
       const bool flush = !pending.empty() &&
@@ -319,8 +376,8 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   // attempt is taken back, so a clean stop never counts as a crash.
   {
     std::vector<std::string> never;
-    for (std::size_t i = 0; i < allowed; ++i)
-      if (!begun[i]) never.push_back(fresh[i]->id);
+    for (std::size_t i = 0; i < n; ++i)
+      if (mark[i] == marked && !begun[i]) never.push_back(fresh[i]->id);
     try {
       timed([&] { db.unmark_started(never); });
     } catch (...) {

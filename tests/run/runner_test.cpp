@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <mutex>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "experiment/tasks.hpp"
@@ -270,6 +272,52 @@ TEST_F(RunnerTest, TasksThatKeepKillingTheProcessAreRecordedAsCrashed) {
   ASSERT_EQ(crashed->episodes.size(), 2u);
   EXPECT_EQ(crashed->episodes[0].outcome, "crashed");
   EXPECT_EQ(db.task(tasks_[1].id)->status, store::TaskStatus::done);
+}
+
+// Two workers planning in one environment wait for each other's edges, so
+// each keeps to its own (environment, sweep point) group and shares one only
+// when no group is left to itself: a task may begin beside another of its
+// group only once every task of the other groups has begun.
+TEST_F(RunnerTest, WorkersShareAGroupOnlyWhenNoOtherIsLeft) {
+  class Overlaps : public run::TaskRunner {
+   public:
+    explicit Overlaps(run::TaskRunner& inner) : inner_(inner) {}
+    store::TaskRecord run(const experiment::Task& t) override {
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        ++begun_[t.env];
+        if (running_[t.env] > 0) {
+          std::size_t others = 0, others_total = 0;
+          for (const auto& [env, k] : begun_)
+            if (env != t.env) others += k;
+          for (const auto& [env, k] : per_env)
+            if (env != t.env) others_total += k;
+          if (others < others_total) early.push_back(t.id);
+        }
+        ++running_[t.env];
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(15));  // tasks overlap
+      auto r = inner_.run(t);
+      std::lock_guard<std::mutex> lock(mu_);
+      --running_[t.env];
+      return r;
+    }
+    std::map<std::size_t, std::size_t> per_env;  // tasks per environment
+    std::vector<std::string> early;              // began beside their group while another group was waiting
+
+   private:
+    std::mutex mu_;
+    run::TaskRunner& inner_;
+    std::map<std::size_t, std::size_t> begun_, running_;
+  };
+  run::Executor ex(spec_, points_);
+  Overlaps probe(ex);
+  for (const auto& t : tasks_) ++probe.per_env[t.env];
+  ASSERT_EQ(probe.per_env.size(), 2u);
+  auto db = open("groups.db");
+  const auto s = run(db, probe, 2);
+  EXPECT_EQ(s.done, tasks_.size());
+  EXPECT_TRUE(probe.early.empty()) << probe.early.size() << " tasks, first " << probe.early.front();
 }
 
 // The planner's edge cache is shared by an environment's tasks. Two starts in
