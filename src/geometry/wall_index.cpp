@@ -139,4 +139,28 @@ double WallIndex::naive_capsule_clearance(double ax, double ay, double bx, doubl
   return std::sqrt(best2);
 }
 
+bool LocalWalls::cover(const WallIndex& index, double x, double y, double r, double margin) {
+  // Still valid: a wall within r of (x, y) is within r + |(x, y) - centre| <= reach of the centre.
+  const double mx = x - cx_, my = y - cy_;
+  const double slack = reach_ - r;
+  if (slack >= 0 && mx * mx + my * my <= slack * slack) return !overflow_;
+  ++refreshes_;
+  cx_ = x, cy_ = y;
+  reach_ = r + std::max(0.0, margin);
+  n_ = 0;
+  overflow_ = false;
+  // Rounding in the distance test only ever keeps a wall too many.
+  const double keep2 = (reach_ + 1e-9) * (reach_ + 1e-9);
+  index.for_each_in_box({x - reach_, y - reach_, x + reach_, y + reach_}, [&](const Segment& w) {
+    if (overflow_ || dist2_point_segment(x, y, w) > keep2) return;
+    if (n_ == kCapacity) {
+      overflow_ = true;
+      return;
+    }
+    ax_[n_] = w.ax, ay_[n_] = w.ay, bx_[n_] = w.bx, by_[n_] = w.by;
+    ++n_;
+  });
+  return !overflow_;
+}
+
 }  // namespace deixis::geo

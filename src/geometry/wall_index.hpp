@@ -74,6 +74,44 @@ inline int WallIndex::cy(double y) const {
   return c >= ny_ ? ny_ - 1 : static_cast<int>(c);
 }
 
+// The walls near a moving point, copied out of the index as plain arrays:
+// per-episode state for the sonar, which would otherwise query the grid (and
+// skip the walls it meets in several cells) every control step. After
+// cover(x, y, r) returns true, every wall within distance r of (x, y) is in
+// the set; the set is refreshed from the index only when (x, y) has moved
+// more than the margin since the last refresh. Fixed capacity, so a step
+// never allocates; cover() returns false when more walls are in reach, and
+// the caller queries the index instead.
+class LocalWalls {
+ public:
+  static constexpr int kCapacity = 512;
+
+  LocalWalls() = default;
+  LocalWalls(const LocalWalls&) = delete;  // 16 kB: meant to live in one episode's frame
+  LocalWalls& operator=(const LocalWalls&) = delete;
+
+  // margin (m): how far (x, y) may move before the next refresh; a refresh
+  // takes the walls within r + margin of (x, y).
+  bool cover(const WallIndex& index, double x, double y, double r, double margin);
+  int size() const { return n_; }
+  int refreshes() const { return refreshes_; }
+  // Endpoints (world frame, m), size() of each.
+  const double* ax() const { return ax_; }
+  const double* ay() const { return ay_; }
+  const double* bx() const { return bx_; }
+  const double* by() const { return by_; }
+
+ private:
+  alignas(64) double ax_[kCapacity];
+  alignas(64) double ay_[kCapacity];
+  alignas(64) double bx_[kCapacity];
+  alignas(64) double by_[kCapacity];
+  int n_ = 0, refreshes_ = 0;
+  double cx_ = 0, cy_ = 0;
+  double reach_ = -1;    // m; negative: nothing collected yet
+  bool overflow_ = false;  // more than kCapacity walls within reach_ of the centre
+};
+
 template <class F>
 void WallIndex::for_each_in_box(Box q, F&& f) const {
   if (walls_.empty()) return;

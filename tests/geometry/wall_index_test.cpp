@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <tuple>
 #include <vector>
 
@@ -331,6 +332,47 @@ TEST(WallIndex, BoundsCoverEveryWall) {
           << "wall end outside the grid [" << b.xmin << "," << b.xmax << "]x[" << b.ymin << "," << b.ymax << "]";
     }
   }
+}
+
+// LocalWalls: after a successful cover(), every wall within the radius is in
+// the set, along a walk through random fields; the set is refreshed only
+// when the walk leaves the margin; too many walls in reach is reported.
+TEST(LocalWalls, HoldsEveryWallWithinReachAlongAWalk) {
+  Rng rng{707};
+  for (const bool snapped : {false, true}) {
+    const Field f = random_field(rng, 300, snapped);
+    const WallIndex index(f.walls, snapped ? 0.7 : 0.0);
+    LocalWalls near;
+    double x = 5, y = 5;
+    const int steps = 600;
+    for (int k = 0; k < steps; ++k) {
+      x = std::clamp(x + rng.uniform(-0.3, 0.3), -1.0, 11.0);
+      y = std::clamp(y + rng.uniform(-0.3, 0.3), -1.0, 11.0);
+      const double r = k % 7 == 0 ? 1.5 : 3.0;
+      ASSERT_TRUE(near.cover(index, x, y, r, 1.0)) << k;
+      std::multiset<std::tuple<double, double, double, double>> held, needed;
+      for (int j = 0; j < near.size(); ++j) held.insert({near.ax()[j], near.ay()[j], near.bx()[j], near.by()[j]});
+      for (const auto& w : f.walls)
+        if (dist2_point_segment(x, y, w) <= r * r) needed.insert({w.ax, w.ay, w.bx, w.by});
+      for (const auto& w : needed) ASSERT_EQ(held.count(w), needed.count(w)) << "step " << k << ": a wall within reach is missing";
+      EXPECT_LE(held.size(), f.walls.size());
+    }
+    EXPECT_GT(near.refreshes(), 1);
+    EXPECT_LT(near.refreshes(), steps / 3);  // a cache: most steps reuse the set
+  }
+}
+
+TEST(LocalWalls, TooManyWallsInReachIsReportedNotTruncated) {
+  std::vector<Segment> walls;
+  for (int i = 0; i < LocalWalls::kCapacity + 1; ++i) walls.push_back({0.001 * i, 0, 0.001 * i, 0.5});
+  walls.push_back({50, 50, 51, 50});
+  const WallIndex index(walls);
+  LocalWalls near;
+  EXPECT_FALSE(near.cover(index, 0.2, 0.2, 2.0, 1.0));
+  EXPECT_FALSE(near.cover(index, 0.3, 0.2, 2.0, 1.0));  // still the same crowded set
+  ASSERT_TRUE(near.cover(index, 50.5, 48, 3.0, 1.0));  // far from the crowd
+  ASSERT_EQ(near.size(), 1);
+  EXPECT_EQ(near.ax()[0], 50);
 }
 
 }  // namespace
