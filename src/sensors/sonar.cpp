@@ -111,6 +111,23 @@ SonarRing::SonarRing(const robot::Sonar& cfg) : cfg_(cfg) {
     const auto it = std::upper_bound(edge_.begin(), edge_.end(), a);
     bin_lut_[k] = it == edge_.begin() ? nb - 1 : static_cast<int>(it - edge_.begin()) - 1;
   }
+  // Cells two or more cells away from every edge's cell: a direction whose
+  // pseudo-angle falls there is in the cell's bin whatever the rounding, and
+  // bin_of answers from the table alone.
+  bin_fast_ = bin_lut_;
+  for (int b = 0; b < nb; ++b) {
+    const int ke = std::min(kLut - 1, static_cast<int>(pseudo_angle(edge_ux_[b], edge_uy_[b]) * (kLut / 4.0)));
+    for (int d = -2; d <= 2; ++d) bin_fast_[(ke + d + kLut) % kLut] = -1;
+  }
+  // The bins each sensor covers (the inverse of bin_sensors_), for finish().
+  std::vector<std::vector<int>> bins_of(n);
+  for (int b = 0; b < nb; ++b)
+    for (int k = bin_sensor_start_[b]; k < bin_sensor_start_[b + 1]; ++k) bins_of[bin_sensors_[k]].push_back(b);
+  sensor_bin_start_.push_back(0);
+  for (int i = 0; i < n; ++i) {
+    sensor_bins_.insert(sensor_bins_.end(), bins_of[i].begin(), bins_of[i].end());
+    sensor_bin_start_.push_back(static_cast<int>(sensor_bins_.size()));
+  }
 }
 
 void SonarRing::sensors_covering(double a, int& first, int& n) const {
@@ -142,7 +159,9 @@ int SonarRing::bin_of(double px, double py) const {
   // The table guesses from the pseudo-angle; cross products with the bin edges
   // decide, so membership is exact and consistent for every caller.
   const int nb = static_cast<int>(edge_ux_.size());
-  int b = bin_lut_[std::min(kLut - 1, static_cast<int>(pseudo_angle(px, py) * (kLut / 4.0)))];
+  const int cell = std::min(kLut - 1, static_cast<int>(pseudo_angle(px, py) * (kLut / 4.0)));
+  if (bin_fast_[cell] >= 0) return bin_fast_[cell];
+  int b = bin_lut_[cell];
   for (int k = 0; k < nb; ++k) {  // past the next edge: later bin
     const int e = b + 1 == nb ? 0 : b + 1;
     if (nb == 1 || geo::cross(edge_ux_[e], edge_uy_[e], px, py) < 0) break;
@@ -155,35 +174,51 @@ int SonarRing::bin_of(double px, double py) const {
   return b;
 }
 
-void SonarRing::scan_exact(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const {
+namespace {
+constexpr int kChunk = 64;  // walls per pass of the vectorised first phase
+}  // namespace
+
+void SonarRing::add_walls(const double* wax, const double* way, const double* wbx, const double* wby, int n, double x,
+                          double y, double c, double s, double* bin2) const {
   const int nb = static_cast<int>(edge_ux_.size());
-  const double R = cfg_.max_range, R2 = R * R;
-  // Nearest distance per bin, squared.
-  std::array<double, kMaxSonarBins> bin2;
-  for (int b = 0; b < nb; ++b) bin2[b] = R2;
-  const double c = std::cos(heading), s = std::sin(heading);
-  const geo::Box box{x - R, y - R, x + R, y + R};
-  walls.for_each_in_box(box, [&](const geo::Segment& w) {
-    // Robot frame, ordered counter-clockwise as seen from the robot.
-    const double ax0 = w.ax - x, ay0 = w.ay - y, bx0 = w.bx - x, by0 = w.by - y;
-    double ax = c * ax0 + s * ay0, ay = -s * ax0 + c * ay0;
-    double bx = c * bx0 + s * by0, by = -s * bx0 + c * by0;
-    double area = geo::cross(ax, ay, bx, by);  // twice the triangle robot-A-B
-    if (area < 0) {
-      std::swap(ax, bx);
-      std::swap(ay, by);
-      area = -area;
-    }
-    // The wall's nearest point (parameter tf on the line, clamped): out of range, nothing to see.
+  const double R2 = cfg_.max_range * cfg_.max_range;
+  // Phase 1, straight-line code over arrays (the compiler vectorises it): each
+  // wall in the robot frame, ordered counter-clockwise as seen from the robot,
+  // and its nearest point (parameter tf on the line; near2 clamped to the wall).
+  alignas(64) double Ax[kChunk], Ay[kChunk], Bx[kChunk], By[kChunk], Tf[kChunk], Near2[kChunk], Area[kChunk];
+  for (int j = 0; j < n; ++j) {
+    const double ax0 = wax[j] - x, ay0 = way[j] - y, bx0 = wbx[j] - x, by0 = wby[j] - y;
+    const double ax1 = c * ax0 + s * ay0, ay1 = -s * ax0 + c * ay0;
+    const double bx1 = c * bx0 + s * by0, by1 = -s * bx0 + c * by0;
+    const double area = ax1 * by1 - ay1 * bx1;  // twice the triangle robot-A-B
+    const bool flip = area < 0;
+    const double ax = flip ? bx1 : ax1, ay = flip ? by1 : ay1, bx = flip ? ax1 : bx1, by = flip ? ay1 : by1;
     const double dx = bx - ax, dy = by - ay, len2 = dx * dx + dy * dy;
-    const double tf = len2 > 0 ? -(ax * dx + ay * dy) / len2 : 0.0;
-    const double tc = std::clamp(tf, 0.0, 1.0);
-    const double nx = ax + tc * dx, ny = ay + tc * dy, near2 = nx * nx + ny * ny;
-    if (near2 >= R2) return;
-    if (!(area > 0)) {  // radial wall, or the robot on its line: clip bin by bin
-      add_wall_clipped(ax, ay, bx, by, bin2.data());
-      return;
+    // A zero-length wall gives -0 / 1 here: tf 0 in effect. The division is
+    // not conditional, so the loop has no branches.
+    const double tf = -(ax * dx + ay * dy) / (len2 > 0 ? len2 : 1.0);
+    const double tc = tf < 0.0 ? 0.0 : (1.0 < tf ? 1.0 : tf);  // std::clamp(tf, 0, 1)
+    const double nx = ax + tc * dx, ny = ay + tc * dy;
+    Ax[j] = ax, Ay[j] = ay, Bx[j] = bx, By[j] = by, Tf[j] = tf;
+    Near2[j] = nx * nx + ny * ny;
+    Area[j] = flip ? -area : area;
+  }
+  // The walls in range, listed without a branch per wall.
+  int in_range[kChunk], m = 0;
+  for (int j = 0; j < n; ++j) {
+    in_range[m] = j;
+    m += !(Near2[j] >= R2);
+  }
+  // Phase 2, the walls in range: walk the bins each spans.
+  for (int q = 0; q < m; ++q) {
+    const int j = in_range[q];
+    const double near2 = Near2[j];
+    const double ax = Ax[j], ay = Ay[j], bx = Bx[j], by = By[j], tf = Tf[j];
+    if (!(Area[j] > 0)) {  // radial wall, or the robot on its line: clip bin by bin
+      add_wall_clipped(ax, ay, bx, by, bin2);
+      continue;
     }
+    const double dx = bx - ax, dy = by - ay;
     int b = bin_of(ax, ay);
     // A on the bin's start edge also touches the bin before (cones are closed).
     if (geo::cross(edge_ux_[b], edge_uy_[b], ax, ay) == 0) b = b == 0 ? nb - 1 : b - 1;
@@ -215,7 +250,40 @@ void SonarRing::scan_exact(const geo::WallIndex& walls, double x, double y, doub
       r2_in = r2_out;
       b = e;
     }
+  }
+}
+
+void SonarRing::scan_exact(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const {
+  const int nb = static_cast<int>(edge_ux_.size());
+  const double R = cfg_.max_range, R2 = R * R;
+  std::array<double, kMaxSonarBins> bin2;  // nearest distance per bin, squared
+  for (int b = 0; b < nb; ++b) bin2[b] = R2;
+  const double c = std::cos(heading), s = std::sin(heading);
+  alignas(64) double ax[kChunk], ay[kChunk], bx[kChunk], by[kChunk];
+  int n = 0;
+  walls.for_each_in_box({x - R, y - R, x + R, y + R}, [&](const geo::Segment& w) {
+    ax[n] = w.ax, ay[n] = w.ay, bx[n] = w.bx, by[n] = w.by;
+    if (++n == kChunk) {
+      add_walls(ax, ay, bx, by, n, x, y, c, s, bin2.data());
+      n = 0;
+    }
   });
+  add_walls(ax, ay, bx, by, n, x, y, c, s, bin2.data());
+  finish(bin2.data(), out);
+}
+
+void SonarRing::scan(const geo::WallIndex& walls, geo::LocalWalls& near, double x, double y, double heading,
+                     SonarScan& out) const {
+  if (cfg_.model != robot::SonarModel::exact || !near.cover(walls, x, y, cfg_.max_range, kLocalMargin))
+    return scan(walls, x, y, heading, out);
+  const int nb = static_cast<int>(edge_ux_.size());
+  const double R2 = cfg_.max_range * cfg_.max_range;
+  std::array<double, kMaxSonarBins> bin2;
+  for (int b = 0; b < nb; ++b) bin2[b] = R2;
+  const double c = std::cos(heading), s = std::sin(heading);
+  for (int o = 0; o < near.size(); o += kChunk)
+    add_walls(near.ax() + o, near.ay() + o, near.bx() + o, near.by() + o, std::min(kChunk, near.size() - o), x, y, c,
+              s, bin2.data());
   finish(bin2.data(), out);
 }
 
@@ -229,13 +297,14 @@ void SonarRing::add_wall_clipped(double ax, double ay, double bx, double by, dou
 }
 
 void SonarRing::finish(const double* bin2, SonarScan& out) const {
-  const int n = cfg_.count, nb = static_cast<int>(edge_ux_.size());
+  const int n = cfg_.count;
   const double R2 = cfg_.max_range * cfg_.max_range;
   out.count = n;
-  for (int i = 0; i < n; ++i) out.range[i] = R2;
-  for (int b = 0; b < nb; ++b)
-    for (int k = bin_sensor_start_[b]; k < bin_sensor_start_[b + 1]; ++k)
-      out.range[bin_sensors_[k]] = std::min(out.range[bin_sensors_[k]], bin2[b]);
+  for (int i = 0; i < n; ++i) {
+    double m = R2;
+    for (int k = sensor_bin_start_[i]; k < sensor_bin_start_[i + 1]; ++k) m = std::min(m, bin2[sensor_bins_[k]]);
+    out.range[i] = m;
+  }
   for (int i = 0; i < n; ++i) out.range[i] = std::max(cfg_.min_range, std::sqrt(out.range[i]));
 }
 

@@ -7,6 +7,7 @@
 // cheap model (corners): only polygon corners, plus edges interpolated
 // between two corners in range.
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "common/rng.hpp"
@@ -33,6 +34,13 @@ class SonarRing {
 
   // Noise-free readings from the robot at (x, y) with heading (world frame).
   void scan(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
+  // The same readings, from `near` (refreshed from `walls` as the robot
+  // moves): the per-step form, which skips the grid query on most steps.
+  void scan(const geo::WallIndex& walls, geo::LocalWalls& near, double x, double y, double heading,
+            SonarScan& out) const;
+  // m the robot may move between refreshes of the walls near it (a refresh
+  // takes the walls within max_range + this).
+  static constexpr double kLocalMargin = 1.0;
   // Adds Gaussian noise and clips to [min_range, max_range].
   void add_noise(SonarScan& s, Rng& rng) const;
   // Sensors whose closed cone contains direction a (rad, robot frame): first index and how many (circular).
@@ -50,6 +58,9 @@ class SonarRing {
   static constexpr int kLut = 1024;  // pseudo-angle cells of the bin lookup table
   void scan_exact(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
   void scan_corners(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
+  // n walls (world frame) into the per-bin nearest distances, robot at (x, y), heading cos c, sin s.
+  void add_walls(const double* ax, const double* ay, const double* bx, const double* by, int n, double x, double y,
+                 double c, double s, double* bin2) const;
   // Bin holding direction (px, py) of the robot frame (not the zero vector).
   int bin_of(double px, double py) const;
   // A wall the fast path cannot take (radial, or through the robot), clipped to every bin.
@@ -57,9 +68,13 @@ class SonarRing {
   // Squared nearest distance per bin -> readings.
   void finish(const double* bin2, SonarScan& out) const;
   // Monotone in the angle of (x, y) over [0, 2 pi), in [0, 4): no trigonometry.
+  // Quadrant base plus |y| or |x| over |x| + |y|, written with selects (the
+  // quadrant is random from wall to wall, so branches mispredict).
   static double pseudo_angle(double x, double y) {
-    if (y >= 0) return x >= 0 ? y / (x + y) : 1 - x / (y - x);
-    return x < 0 ? 2 - y / (-x - y) : 3 + x / (x - y);
+    const double ax = std::abs(x), ay = std::abs(y);
+    const bool up = y >= 0, right = x >= 0;
+    const double base = up ? (right ? 0.0 : 1.0) : (right ? 3.0 : 2.0);
+    return base + (up == right ? ay : ax) / (ax + ay);
   }
 
   robot::Sonar cfg_;
@@ -69,7 +84,9 @@ class SonarRing {
   std::vector<int> bin_first_sensor_;     // sensors covering each bin: [first, first + n) circular
   std::vector<int> bin_sensor_count_;
   std::vector<int> bin_sensors_, bin_sensor_start_;  // the same, flattened: bin b's sensors [start[b], start[b+1])
-  std::array<int, kLut> bin_lut_{};
+  std::vector<int> sensor_bins_, sensor_bin_start_;  // bins covering sensor i: [start[i], start[i+1])
+  std::array<int, kLut> bin_lut_{};   // the bin at the start of each pseudo-angle cell
+  std::array<int, kLut> bin_fast_{};  // the same where no edge is near the cell, else -1
   double spacing_ = 0;
 };
 

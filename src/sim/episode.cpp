@@ -164,6 +164,7 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
   int prefer_side = 0;
   double anchor_x = s.x, anchor_y = s.y, anchor_t = 0;
   sensors::SonarScan scan;
+  geo::LocalWalls near_walls;  // the sonar's walls, refreshed as the robot moves
   constexpr double kClearCap = 0.5;  // m: clearance is measured exactly below this gap
   constexpr double kStuckTime = 8.0; // s without moving 0.25 m
   const double acquire_grace = 2.0;  // s the head may take to find a cued target
@@ -185,7 +186,7 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
     const CameraSet cams = camera_poses(P, s);
     const auto obs_l = look(*this, ls, cams.left, s.time, rng);
     const auto obs_r = look(*this, ls, cams.right, s.time, rng);
-    if (sensing_ == Sensing::indexed) ring_.scan(walls, s.x, s.y, s.heading, scan);
+    if (sensing_ == Sensing::indexed) ring_.scan(walls, near_walls, s.x, s.y, s.heading, scan);
     else ring_.scan_reference(walls.walls(), s.x, s.y, s.heading, scan);
     if (rng) ring_.add_noise(scan, *rng);
 

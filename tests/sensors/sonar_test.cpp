@@ -2,7 +2,9 @@
 // so neighbouring cones overlap by half: sensor i covers [15i - 15, 15i + 15] deg).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "common/angles.hpp"
@@ -277,10 +279,47 @@ TEST(Sonar, ExactMatchesBruteForceReference) {
         // Exact, up to which cone a wall lying on a cone edge counts in (1e-9 rad).
         EXPECT_GE(fast.range[i], wide.range[i] - 1e-9) << r.count << "x" << r.cone_deg << " trial " << trial << " sensor " << i;
         EXPECT_LE(fast.range[i], narrow.range[i] + 1e-9) << r.count << "x" << r.cone_deg << " trial " << trial << " sensor " << i;
-        if (wide.range[i] == narrow.range[i]) EXPECT_NEAR(fast.range[i], ref.range[i], 1e-9);
+        if (wide.range[i] == narrow.range[i]) {
+          EXPECT_NEAR(fast.range[i], ref.range[i], 1e-9);
+        }
       }
     }
   }
+}
+
+// The per-step scan reads the walls near the robot from a LocalWalls set
+// refreshed as it moves; it must give the index scan's readings bit for bit
+// (same walls, same arithmetic), for every ring layout and both models.
+TEST(Sonar, ScanFromLocalWallsEqualsIndexScanExactly) {
+  Rng rng(12);
+  std::vector<geo::Segment> walls;
+  for (int k = 0; k < 400; ++k) {
+    const double x = rng.uniform() * 40, y = rng.uniform() * 40;
+    const double a = rng.uniform() * 2 * kPi, l = 0.05 + rng.uniform() * (k % 10 == 0 ? 12 : 1.5);
+    walls.push_back({x, y, x + l * std::cos(a), y + l * std::sin(a)});
+  }
+  walls.push_back({20, 20, 20, 20});  // zero length
+  const geo::WallIndex index(walls);
+  for (const auto model : {robot::SonarModel::exact, robot::SonarModel::corners})
+    for (const auto& [count, cone] : std::vector<std::pair<int, double>>{{24, 30}, {16, 40}, {7, 170}, {1, 10}}) {
+      const SonarRing ring(config(count, cone, model));
+      geo::LocalWalls near;
+      double x = 20, y = 20, heading = 0;
+      for (int k = 0; k < 400; ++k) {
+        x = std::clamp(x + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
+        y = std::clamp(y + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
+        heading += rng.uniform() * 0.4 - 0.2;
+        SonarScan a, b;
+        ring.scan(index, x, y, heading, a);
+        ring.scan(index, near, x, y, heading, b);
+        ASSERT_EQ(a.count, b.count);
+        for (int i = 0; i < a.count; ++i)
+          ASSERT_EQ(a.range[i], b.range[i]) << count << "x" << cone << " step " << k << " sensor " << i;
+      }
+      if (model == robot::SonarModel::exact) {
+        EXPECT_LT(near.refreshes(), 400 / 3);
+      }
+    }
 }
 
 TEST(Sonar, NoiseStatisticsAndDeterminism) {
