@@ -208,30 +208,36 @@ BenchResult run_bench(const BenchOptions& opt) {
     const auto spec = load::load_experiment(opt.parallel_experiment);
     const auto points = experiment::sweep_points(spec);
     const auto tasks = experiment::expand(spec, points);
+    // One run at `threads` into a throw-away database: wall seconds.
     auto timed = [&](int threads) {
-      std::vector<double> walls;
-      for (int r = 0; r < std::max(1, opt.repetitions / 2); ++r) {
-        const auto dir = std::filesystem::temp_directory_path() / fmt::format("deixis-bench-{}-{}", ::getpid(), threads);
-        std::filesystem::create_directories(dir);
-        store::ExperimentMeta meta;
-        meta.name = spec.name;
-        meta.config_json = experiment::config_json(spec);
-        meta.code_version = code_version();
-        meta.host = host_name();
-        {
-          auto db = store::ResultStore::open((dir / "bench.db").string(), meta, true);
-          run::Executor ex(spec, points);
-          ex.expect(tasks);
-          run::RunOptions ro;
-          ro.threads = threads;
-          walls.push_back(run::run_tasks(spec, points, tasks, tasks.size(), ex, db, ro).wall_s);
-        }
-        std::filesystem::remove_all(dir);
+      const auto dir = std::filesystem::temp_directory_path() / fmt::format("deixis-bench-{}-{}", ::getpid(), threads);
+      std::filesystem::create_directories(dir);
+      store::ExperimentMeta meta;
+      meta.name = spec.name;
+      meta.config_json = experiment::config_json(spec);
+      meta.code_version = code_version();
+      meta.host = host_name();
+      double wall;
+      {
+        auto db = store::ResultStore::open((dir / "bench.db").string(), meta, true);
+        run::Executor ex(spec, points);
+        ex.expect(tasks);
+        run::RunOptions ro;
+        ro.threads = threads;
+        wall = run::run_tasks(spec, points, tasks, tasks.size(), ex, db, ro).wall_s;
       }
-      return median(walls);
+      std::filesystem::remove_all(dir);
+      return wall;
     };
     log(fmt::format("parallel efficiency: {} tasks of {}", tasks.size(), opt.parallel_experiment));
-    const double t1 = timed(1), t2 = timed(2);
+    // Alternate one and two threads, so a machine that speeds up or slows
+    // down during the measurement biases neither.
+    std::vector<double> w1, w2;
+    for (int r = 0; r < std::max(1, opt.repetitions / 2); ++r) {
+      w1.push_back(timed(1));
+      w2.push_back(timed(2));
+    }
+    const double t1 = median(w1), t2 = median(w2);
     out.values["parallel_t1_s"] = t1;
     out.values["parallel_t2_s"] = t2;
     out.values["parallel_efficiency_2"] = t2 > 0 ? t1 / (2 * t2) : 0;
