@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <utility>
 
 #include <unistd.h>
 
@@ -208,8 +209,9 @@ BenchResult run_bench(const BenchOptions& opt) {
     const auto spec = load::load_experiment(opt.parallel_experiment);
     const auto points = experiment::sweep_points(spec);
     const auto tasks = experiment::expand(spec, points);
-    // One run at `threads` into a throw-away database: wall seconds.
+    // One run at `threads` into a throw-away database: wall and process CPU seconds.
     auto timed = [&](int threads) {
+      const double cpu_start = cpu_seconds();
       const auto dir = std::filesystem::temp_directory_path() / fmt::format("deixis-bench-{}-{}", ::getpid(), threads);
       std::filesystem::create_directories(dir);
       store::ExperimentMeta meta;
@@ -227,20 +229,27 @@ BenchResult run_bench(const BenchOptions& opt) {
         wall = run::run_tasks(spec, points, tasks, tasks.size(), ex, db, ro).wall_s;
       }
       std::filesystem::remove_all(dir);
-      return wall;
+      return std::pair<double, double>{wall, cpu_seconds() - cpu_start};
     };
     log(fmt::format("parallel efficiency: {} tasks of {}", tasks.size(), opt.parallel_experiment));
     // Alternate one and two threads, so a machine that speeds up or slows
     // down during the measurement biases neither.
-    std::vector<double> w1, w2;
+    std::vector<double> w1, w2, c1, c2;
     for (int r = 0; r < std::max(1, opt.repetitions / 2); ++r) {
-      w1.push_back(timed(1));
-      w2.push_back(timed(2));
+      const auto [wall1, cpu1] = timed(1);
+      const auto [wall2, cpu2] = timed(2);
+      w1.push_back(wall1), c1.push_back(cpu1);
+      w2.push_back(wall2), c2.push_back(cpu2);
     }
     const double t1 = median(w1), t2 = median(w2);
     out.values["parallel_t1_s"] = t1;
     out.values["parallel_t2_s"] = t2;
     out.values["parallel_efficiency_2"] = t2 > 0 ? t1 / (2 * t2) : 0;
+    // The share of the two cores kept busy at two threads: idle time (threads
+    // waiting) shows here whatever the machine's speed did between runs.
+    out.values["parallel_cpu_t1_s"] = median(c1);
+    out.values["parallel_cpu_t2_s"] = median(c2);
+    out.values["parallel_busy_2"] = t2 > 0 ? median(c2) / (2 * t2) : 0;
   }
 
   // Was anything else running? Compare our CPU time to the wall time, and the load average.
