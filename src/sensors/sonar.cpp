@@ -109,15 +109,15 @@ SonarRing::SonarRing(const robot::Sonar& cfg) : cfg_(cfg) {
     else px = p - 3, py = p - 4;
     const double a = wrap_2pi(std::atan2(py, px));
     const auto it = std::upper_bound(edge_.begin(), edge_.end(), a);
-    bin_lut_[k] = it == edge_.begin() ? nb - 1 : static_cast<int>(it - edge_.begin()) - 1;
+    bin_lut_[k] = static_cast<std::uint8_t>(it == edge_.begin() ? nb - 1 : static_cast<int>(it - edge_.begin()) - 1);
   }
-  // Cells two or more cells away from every edge's cell: a direction whose
-  // pseudo-angle falls there is in the cell's bin whatever the rounding, and
-  // bin_of answers from the table alone.
+  // Cells not beside an edge's cell: a direction whose pseudo-angle falls
+  // there is a whole cell (1/1024 of a quadrant; rounding is ~1e-15) from
+  // every edge, so it is in the cell's bin and bin_of answers from the table.
   bin_fast_ = bin_lut_;
   for (int b = 0; b < nb; ++b) {
-    const int ke = std::min(kLut - 1, static_cast<int>(pseudo_angle(edge_ux_[b], edge_uy_[b]) * (kLut / 4.0)));
-    for (int d = -2; d <= 2; ++d) bin_fast_[(ke + d + kLut) % kLut] = -1;
+    const int ke = cell_of(pseudo_angle(edge_ux_[b], edge_uy_[b]));
+    for (int d = -1; d <= 1; ++d) bin_fast_[(ke + d + kLut) % kLut] = kNearEdge;
   }
   // The bins each sensor covers (the inverse of bin_sensors_), for finish().
   std::vector<std::vector<int>> bins_of(n);
@@ -156,11 +156,14 @@ void SonarRing::scan(const geo::WallIndex& walls, double x, double y, double hea
 }
 
 int SonarRing::bin_of(double px, double py) const {
-  // The table guesses from the pseudo-angle; cross products with the bin edges
-  // decide, so membership is exact and consistent for every caller.
+  const int cell = cell_of(pseudo_angle(px, py));
+  return bin_fast_[cell] != kNearEdge ? bin_fast_[cell] : bin_near_edge(px, py, cell);
+}
+
+int SonarRing::bin_near_edge(double px, double py, int cell) const {
+  // The table guesses; cross products with the bin edges decide, so
+  // membership is exact and consistent for every caller.
   const int nb = static_cast<int>(edge_ux_.size());
-  const int cell = std::min(kLut - 1, static_cast<int>(pseudo_angle(px, py) * (kLut / 4.0)));
-  if (bin_fast_[cell] >= 0) return bin_fast_[cell];
   int b = bin_lut_[cell];
   for (int k = 0; k < nb; ++k) {  // past the next edge: later bin
     const int e = b + 1 == nb ? 0 : b + 1;
@@ -186,6 +189,7 @@ void SonarRing::add_walls(const double* wax, const double* way, const double* wb
   // wall in the robot frame, ordered counter-clockwise as seen from the robot,
   // and its nearest point (parameter tf on the line; near2 clamped to the wall).
   alignas(64) double Ax[kChunk], Ay[kChunk], Bx[kChunk], By[kChunk], Tf[kChunk], Near2[kChunk], Area[kChunk];
+  alignas(64) int Cell[kChunk];  // A's pseudo-angle cell (divisions here pipeline across walls)
   for (int j = 0; j < n; ++j) {
     const double ax0 = wax[j] - x, ay0 = way[j] - y, bx0 = wbx[j] - x, by0 = wby[j] - y;
     const double ax1 = c * ax0 + s * ay0, ay1 = -s * ax0 + c * ay0;
@@ -202,6 +206,8 @@ void SonarRing::add_walls(const double* wax, const double* way, const double* wb
     Ax[j] = ax, Ay[j] = ay, Bx[j] = bx, By[j] = by, Tf[j] = tf;
     Near2[j] = nx * nx + ny * ny;
     Area[j] = flip ? -area : area;
+    const double p = pseudo_angle(ax, ay);  // NaN for A at the robot: such walls never use it
+    Cell[j] = cell_of(p >= 0 && p < 4 ? p : 0.0);
   }
   // The walls in range, listed without a branch per wall.
   int in_range[kChunk], m = 0;
@@ -219,7 +225,8 @@ void SonarRing::add_walls(const double* wax, const double* way, const double* wb
       continue;
     }
     const double dx = bx - ax, dy = by - ay;
-    int b = bin_of(ax, ay);
+    int b = bin_fast_[Cell[j]];
+    if (b == kNearEdge) b = bin_near_edge(ax, ay, Cell[j]);
     // A on the bin's start edge also touches the bin before (cones are closed).
     if (geo::cross(edge_ux_[b], edge_uy_[b], ax, ay) == 0) b = b == 0 ? nb - 1 : b - 1;
     // Walk the bins from A's counter-clockwise until the one holding B. Along

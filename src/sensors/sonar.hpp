@@ -6,8 +6,10 @@
 // spans, so each reading is the true nearest point in the cone. The paper's
 // cheap model (corners): only polygon corners, plus edges interpolated
 // between two corners in range.
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "common/rng.hpp"
@@ -55,7 +57,7 @@ class SonarRing {
                       double widen = 0.0) const;
 
  private:
-  static constexpr int kLut = 1024;  // pseudo-angle cells of the bin lookup table
+  static constexpr int kLut = 4096;  // pseudo-angle cells of the bin lookup table
   void scan_exact(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
   void scan_corners(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
   // n walls (world frame) into the per-bin nearest distances, robot at (x, y), heading cos c, sin s.
@@ -63,6 +65,10 @@ class SonarRing {
                  double c, double s, double* bin2) const;
   // Bin holding direction (px, py) of the robot frame (not the zero vector).
   int bin_of(double px, double py) const;
+  // The same for a direction in a cell beside an edge (bin_fast_ says kNearEdge).
+  int bin_near_edge(double px, double py, int cell) const;
+  // Table cell of a pseudo-angle in [0, 4].
+  static int cell_of(double p) { return std::min(kLut - 1, static_cast<int>(p * (kLut / 4.0))); }
   // A wall the fast path cannot take (radial, or through the robot), clipped to every bin.
   void add_wall_clipped(double ax, double ay, double bx, double by, double* bin2) const;
   // Squared nearest distance per bin -> readings.
@@ -85,8 +91,10 @@ class SonarRing {
   std::vector<int> bin_sensor_count_;
   std::vector<int> bin_sensors_, bin_sensor_start_;  // the same, flattened: bin b's sensors [start[b], start[b+1])
   std::vector<int> sensor_bins_, sensor_bin_start_;  // bins covering sensor i: [start[i], start[i+1])
-  std::array<int, kLut> bin_lut_{};   // the bin at the start of each pseudo-angle cell
-  std::array<int, kLut> bin_fast_{};  // the same where no edge is near the cell, else -1
+  static constexpr std::uint8_t kNearEdge = 255;  // bin_fast_: an edge is near this cell
+  static_assert(kMaxSonarBins < kNearEdge, "bin numbers must fit the tables");
+  std::array<std::uint8_t, kLut> bin_lut_{};   // the bin at the start of each pseudo-angle cell
+  std::array<std::uint8_t, kLut> bin_fast_{};  // the same where no edge is near the cell, else kNearEdge
   double spacing_ = 0;
 };
 
