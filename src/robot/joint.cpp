@@ -6,15 +6,16 @@
 namespace deixis::robot {
 
 namespace {
-// decay = exp(-rate dt), passed in so a fixed-step caller computes it once.
-void advance(JointState& s, const Joint& j, JointModel model, double desired, double dt, double decay) {
+// decay = exp(-rate dt) and knee = max_velocity / rate (below this error the
+// first-order response is unclipped), passed in so a fixed-step caller
+// computes them once.
+void advance(JointState& s, const Joint& j, JointModel model, double desired, double dt, double decay, double knee) {
   desired = std::clamp(desired, j.min, j.max);
   const double vmax = j.max_velocity;
   if (model == JointModel::first_order) {
     double e = s.angle - desired;  // error, decays toward 0
     const double sign = e > 0 ? 1.0 : -1.0;
     double ae = std::abs(e);
-    const double knee = vmax / j.rate;  // below this error the response is unclipped
     double t = dt;
     if (ae > knee) {
       const double t_lin = (ae - knee) / vmax;
@@ -57,12 +58,12 @@ void advance(JointState& s, const Joint& j, JointModel model, double desired, do
 }  // namespace
 
 void step_joint(JointState& s, const Joint& j, JointModel model, double desired, double dt) {
-  advance(s, j, model, desired, dt, std::exp(-j.rate * dt));
+  advance(s, j, model, desired, dt, std::exp(-j.rate * dt), j.max_velocity / j.rate);
 }
 
 JointStepper::JointStepper(const Joint& j, JointModel model, double dt)
-    : j_(&j), model_(model), dt_(dt), decay_(std::exp(-j.rate * dt)) {}
+    : j_(&j), model_(model), dt_(dt), decay_(std::exp(-j.rate * dt)), knee_(j.max_velocity / j.rate) {}
 
-void JointStepper::step(JointState& s, double desired) const { advance(s, *j_, model_, desired, dt_, decay_); }
+void JointStepper::step(JointState& s, double desired) const { advance(s, *j_, model_, desired, dt_, decay_, knee_); }
 
 }  // namespace deixis::robot

@@ -18,7 +18,7 @@ struct JointState {
 void step_joint(JointState& s, const Joint& j, JointModel model, double desired, double dt);
 
 // The same at a fixed dt, with exp(-rate dt) computed once (the simulator's
-// sub-steps): identical results, no exp per call in the common case.
+// sub-steps): identical results, no exp and one division fewer per call.
 class JointStepper {
  public:
   JointStepper(const Joint& j, JointModel model, double dt);
@@ -27,7 +27,7 @@ class JointStepper {
  private:
   const Joint* j_;
   JointModel model_;
-  double dt_, decay_;  // s; exp(-rate dt)
+  double dt_, decay_, knee_;  // s; exp(-rate dt); max_velocity / rate (rad)
 };
 
 }  // namespace deixis::robot
