@@ -78,11 +78,13 @@ deixis_module(render DEPS deixis_world)
 # The engine: no file formats, no database.
 deixis_module(robot DEPS deixis_common)
 deixis_module(sensors DEPS deixis_world deixis_robot)
-# The sonar's per-wall loop is straight-line code with selects; GCC
-# vectorises it only when comparisons may not trap. No value changes: IEEE
-# results are the same, only FP exception flags (never read) may differ.
+# The sonar's per-wall loop is straight-line code with selects, and its
+# readings end in a sqrt per sensor; GCC vectorises them only when
+# comparisons may not trap and sqrt need not set errno. No value changes:
+# IEEE results are the same, only FP flags and errno (never read) may differ.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/sensors/sonar.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/src/sensors/sonar.cpp PROPERTIES
+    COMPILE_OPTIONS "-fno-trapping-math;-fno-math-errno")
 endif()
 deixis_module(control DEPS deixis_sensors)
 deixis_module(primitives DEPS deixis_control)
