@@ -174,10 +174,13 @@ TEST_F(RunnerTest, RunsEveryTaskAndRecordsWhatTheStoreNeeds) {
 TEST_F(RunnerTest, ThreadCountDoesNotChangeResults) {
   auto a = open("t1.db");
   auto b = open("t2.db");
-  run::Executor e1(spec_, points_), e2(spec_, points_);
+  auto c = open("t5.db");  // more workers than groups: three share one from its back
+  run::Executor e1(spec_, points_), e2(spec_, points_), e5(spec_, points_);
   run(a, e1, 1);
   run(b, e2, 2);
+  EXPECT_EQ(run(c, e5, 5).done, tasks_.size());
   expect_same(a, b);
+  expect_same(a, c);
 }
 
 TEST_F(RunnerTest, StopThenResumeEqualsAnUninterruptedRun) {
