@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "store/result_store.hpp"
+#include "support/csv_text.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::test {
@@ -57,34 +58,6 @@ std::string env_yaml() {
          "landmarks:\n  - id: " + yq(kLandmark) + "\n    label: " + yq(kLabel) + "\n    at: [9.7, 7.7]\n"
          "starts:\n  - id: " + yq(kStart) + "\n    at: [1, 1]\n    heading: 37\n"
          "goals:\n  - id: " + yq(kGoal) + "\n    at: [9, 7]\n    radius: 0.6\n";
-}
-
-// A minimal RFC 4180 reader: quoted fields may hold commas, quotes and newlines.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows(1);
-  std::string field;
-  bool quoted = false, any = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = false;
-      else field += c;
-    } else if (c == '"') {
-      quoted = any = true;
-    } else if (c == ',') {
-      rows.back().push_back(field), field.clear();
-    } else if (c == '\n') {
-      rows.back().push_back(field), field.clear();
-      rows.emplace_back();
-    } else {
-      field += c;
-    }
-  }
-  if (!rows.back().empty() || !field.empty()) rows.back().push_back(field);
-  else rows.pop_back();
-  (void)any;
-  return rows;
 }
 
 std::map<std::string, std::string> row_map(const std::vector<std::vector<std::string>>& t, std::size_t r) {
@@ -210,7 +183,7 @@ TEST(HostileNames, GoThroughEveryCommandAsTextAndNothingLeavesTheFolders) {
   }
 
   // --- CSV: quoted, and read back to the exact names (with the label's newline)
-  const auto episodes = parse_csv(read_file(work + "/report/episodes.csv"));
+  const auto episodes = test::parse_csv(read_file(work + "/report/episodes.csv"));
   ASSERT_EQ(episodes.size(), 3u) << "header + 2 repetitions";
   for (std::size_t i = 1; i < episodes.size(); ++i) {
     ASSERT_EQ(episodes[i].size(), episodes[0].size()) << "row " << i << " has a wrong field count";
@@ -219,7 +192,7 @@ TEST(HostileNames, GoThroughEveryCommandAsTextAndNothingLeavesTheFolders) {
     EXPECT_EQ(m.at("start"), kStart);
     EXPECT_EQ(m.at("goal"), kGoal);
   }
-  const auto tasks_csv = parse_csv(read_file(work + "/report/tasks.csv"));
+  const auto tasks_csv = test::parse_csv(read_file(work + "/report/tasks.csv"));
   ASSERT_EQ(tasks_csv.size(), 2u);
   ASSERT_EQ(tasks_csv[1].size(), tasks_csv[0].size());
   {
@@ -228,7 +201,7 @@ TEST(HostileNames, GoThroughEveryCommandAsTextAndNothingLeavesTheFolders) {
     EXPECT_EQ(m.at("commands"), "approach:" + kLandmark);
     EXPECT_NE(m.at("words").find(kLabel), std::string::npos) << m.at("words");
   }
-  const auto coverage = parse_csv(read_file(work + "/report/coverage.csv"));
+  const auto coverage = test::parse_csv(read_file(work + "/report/coverage.csv"));
   ASSERT_EQ(coverage.size(), 2u);
   EXPECT_EQ(row_map(coverage, 1).at("environment"), kEnvName);
   // The trace CSV is numbers only.

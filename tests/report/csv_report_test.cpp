@@ -7,6 +7,7 @@
 #include "report/csv_report.hpp"
 #include "store/result_store.hpp"
 #include "store/sample_records.hpp"
+#include "support/csv_text.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::report {
@@ -15,35 +16,6 @@ namespace {
 using test::sample_meta;
 using test::sample_task;
 using test::TaskSpec;
-
-// RFC 4180 reader, to check that what we write reads back field for field.
-std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::vector<std::string> row;
-  std::string field;
-  bool quoted = false, any = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = false;
-      else field += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      row.push_back(field), field.clear();
-    } else if (c == '\n') {
-      row.push_back(field), field.clear();
-      rows.push_back(row), row.clear();
-    } else {
-      field += c;
-    }
-    any = true;
-  }
-  EXPECT_FALSE(quoted) << "unterminated quote";
-  EXPECT_TRUE(!any || text.back() == '\n') << "last row without a newline";
-  return rows;
-}
 
 store::ResultStore store_with(const std::string& dir, const std::vector<store::TaskRecord>& tasks) {
   auto s = store::ResultStore::open(dir + "/r.db", sample_meta());
@@ -72,7 +44,7 @@ TEST(EpisodesCsv, QuotesNamesWithCommasQuotesAndNewlines) {
   const std::string csv = episodes_csv(s);
   EXPECT_NE(csv.find("\"living room, \"\"west\"\"\""), std::string::npos) << csv;
   EXPECT_NE(csv.find("\"door\nnorth\""), std::string::npos) << csv;
-  const auto rows = parse_csv(csv);
+  const auto rows = test::parse_csv(csv);
   ASSERT_EQ(rows.size(), 4u);  // header + 3 repetitions
   const auto& head = rows[0];
   auto col = [&head](const std::string& name) {
@@ -121,7 +93,7 @@ TEST(EpisodesCsv, EqualResultSetsGiveIdenticalBytesWhateverTheWriteOrder) {
     EXPECT_EQ(f1[i].first, f2[i].first);
     EXPECT_EQ(f1[i].second, f2[i].second) << f1[i].first;
   }
-  const auto rows = parse_csv(f1[0].second);
+  const auto rows = test::parse_csv(f1[0].second);
   ASSERT_EQ(rows.size(), 1 + tasks.size() * 3);
   EXPECT_EQ(rows[1][2], "a");  // environment a first
   EXPECT_EQ(rows[1][4], "s1");
@@ -177,7 +149,7 @@ TEST(Coverage, ArithmeticOnAHandBuiltStore) {
             "unit,room,paper,{},6,5,3,1,16,5,0.3125,0.2,0.2734375\n");
 
   // The error task shows in tasks.csv (it has no episode rows).
-  const auto tasks = parse_csv(tasks_csv(pair_summaries(s)));
+  const auto tasks = test::parse_csv(tasks_csv(pair_summaries(s)));
   ASSERT_EQ(tasks.size(), 1 + t.size());
   bool seen = false;
   for (const auto& row : tasks)
