@@ -40,13 +40,15 @@ bool check_ring(const Ring& r, const std::string& path, Diagnostics& out) {
       return false;
     }
   }
-  // All vertices on one line: no interior at all.
+  // All vertices on one line: no interior at all. Measured off the line from
+  // the first vertex to the farthest one (linear in the vertex count; within a
+  // factor 2 of the largest cross product over all pairs).
   double span = 0, off = 0;
-  for (const auto& p : r) {
-    const Vec2 d = p - r[0];
-    span = std::max(span, d.norm());
-    for (const auto& q : r) off = std::max(off, std::abs(geo::cross(d.x(), d.y(), q.x() - r[0].x(), q.y() - r[0].y())));
-  }
+  Vec2 far = r[0];
+  for (const auto& p : r)
+    if (const double d = (p - r[0]).norm(); d > span) span = d, far = p;
+  const Vec2 u = far - r[0];
+  for (const auto& q : r) off = std::max(off, std::abs(geo::cross(u.x(), u.y(), q.x() - r[0].x(), q.y() - r[0].y())));
   if (off <= 1e-12 * std::max(1.0, span * span)) {
     err("polygon has zero area: its vertices are collinear");
     return false;

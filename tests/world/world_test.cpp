@@ -238,6 +238,27 @@ TEST(Validate, NonFiniteVerticesAreReportedBeforeAnyGeometry) {
   }
 }
 
+// Collinearity is judged off the line from the first vertex to the farthest
+// (linear in the vertices): a fine polygon of many vertices passes, many
+// vertices on one line fail, and the same with one moved off it passes.
+TEST(Validate, CollinearityOfPolygonsWithManyVertices) {
+  Environment e = room();
+  const int n = 20000;
+  std::vector<world::Vec2> circle, line;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * 3.141592653589793 * i / n;
+    circle.push_back({2.5 + 0.8 * std::cos(a), 5.5 + 0.8 * std::sin(a)});
+    line.push_back({1 + 6.0 * i / n, 1 + 3.0 * i / n});
+  }
+  e.obstacles[0].polygon = circle;
+  EXPECT_TRUE(validate(e).empty()) << all(validate(e));
+  e.obstacles[0].polygon = line;
+  EXPECT_TRUE(has(validate(e), "$.obstacles[0].polygon", "collinear")) << all(validate(e));
+  line.front() = {1, 1.5};  // one vertex off the line: a thin sliver, not degenerate
+  e.obstacles[0].polygon = line;
+  for (const auto& d : validate(e)) EXPECT_EQ(d.message.find("collinear"), std::string::npos) << d.message;
+}
+
 TEST(Validate, BrokenPolygons) {
   Environment e = room();
   e.boundary = {{0, 0}, {10, 8}, {10, 0}, {0, 8}};
