@@ -236,11 +236,13 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   std::deque<store::TaskRecord> results;
 
   auto halt = [&] { return stopping(stop) || abort_workers; };
-  // The next task of a worker in `lane` (or none), under mu.
+  // Where a worker claims: its lane and which end.
   struct Seat {
-    std::size_t lane = SIZE_MAX;
+    std::size_t lane = SIZE_MAX;  // none yet
     bool from_back = false;
   };
+  // A worker's next task (SIZE_MAX when none is left), under mu; moves the
+  // worker to another lane when its own has nothing left to claim.
   auto claim = [&](Seat& seat) -> std::size_t {
     if (seat.lane != SIZE_MAX && lanes[seat.lane].open.empty()) {
       (seat.from_back ? lanes[seat.lane].back : lanes[seat.lane].front) -= 1;

@@ -207,7 +207,7 @@ void SonarRing::add_walls(const double* wax, const double* way, const double* wb
     Near2[j] = nx * nx + ny * ny;
     Area[j] = flip ? -area : area;
     const double p = pseudo_angle(ax, ay);  // NaN for A at the robot: such walls never use it
-    Cell[j] = cell_of(p >= 0 && p < 4 ? p : 0.0);
+    Cell[j] = cell_of(p >= 0 && p <= 4 ? p : 0.0);
   }
   // The walls in range, listed without a branch per wall.
   int in_range[kChunk], m = 0;
