@@ -75,19 +75,20 @@ inline int WallIndex::cy(double y) const {
 }
 
 // The walls near a moving point, copied out of the index as plain arrays:
-// per-episode state for the sonar, which would otherwise query the grid (and
-// skip the walls it meets in several cells) every control step. After
-// cover(x, y, r) returns true, every wall within distance r of (x, y) is in
-// the set; the set is refreshed from the index only when (x, y) has moved
-// more than the margin since the last refresh. Fixed capacity, so a step
-// never allocates; cover() returns false when more walls are in reach, and
-// the caller queries the index instead.
+// the simulator keeps one per command for the sonar, which would otherwise
+// query the grid (and skip the walls it meets in several cells) every control
+// step. After cover(index, x, y, r) returns true, every wall within distance
+// r of (x, y) is in the set; the set is refreshed from the index only when
+// (x, y) has moved more than the margin since the last refresh, so every call
+// must pass the same index. Fixed capacity, so a step never allocates;
+// cover() returns false when more walls are in reach, and the caller queries
+// the index instead.
 class LocalWalls {
  public:
   static constexpr int kCapacity = 512;
 
   LocalWalls() = default;
-  LocalWalls(const LocalWalls&) = delete;  // 16 kB: meant to live in one episode's frame
+  LocalWalls(const LocalWalls&) = delete;  // 16 kB: meant to live in one command's frame
   LocalWalls& operator=(const LocalWalls&) = delete;
 
   // margin (m): how far (x, y) may move before the next refresh; a refresh
