@@ -30,7 +30,8 @@ void add_bench(CLI::App& app, int& exit_code) {
       j["notes"] = r.notes;
       std::printf("%s\n", j.dump(2).c_str());
     } else {
-      for (const auto& [k, v] : r.values) std::printf("%-28s %14.1f\n", k.c_str(), v);
+      // Ratios (efficiency, growth) want decimals that ns and steps/s do not.
+      for (const auto& [k, v] : r.values) std::printf(v < 100 ? "%-28s %14.3f\n" : "%-28s %14.1f\n", k.c_str(), v);
       for (const auto& n : r.notes) std::printf("note: %s\n", n.c_str());
     }
     exit_code = 0;
