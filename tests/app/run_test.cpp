@@ -1,7 +1,6 @@
 // deixis run, the real binary, on experiments/smoke.yaml: the same episodes.csv
 // whatever the thread count, the sharding, or a kill and resume; errors,
 // crashes, signals and foreign databases end the way docs/experiments.md says.
-#include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -21,65 +20,26 @@
 #include "store/result_store.hpp"
 #include "support/test_paths.hpp"
 
-extern char** environ;
-
 namespace deixis {
 namespace {
 
 namespace fs = std::filesystem;
 using test::read_file;
 
-struct Child {
-  pid_t pid = -1;
-  std::string out_path, err_path;
-};
+using test::Child;
+using Done = test::RunResult;
 
-// Starts deixis with extra environment variables (cluster variables cleared), output to files.
+// deixis with extra environment variables (cluster and test-hook variables
+// cleared), output to files, run from `cwd`.
 Child spawn(const std::vector<std::string>& args, const std::map<std::string, std::string>& env = {},
             const std::string& cwd = test::source_dir()) {
-  static int counter = 0;
-  const std::string dir = test::temp_dir("child");
-  Child c;
-  c.out_path = dir + "/out" + std::to_string(++counter);
-  c.err_path = dir + "/err" + std::to_string(counter);
-  c.pid = fork();
-  if (c.pid == 0) {
-    for (const char* k : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "OMPI_COMM_WORLD_RANK", "JOB_COMPLETION_INDEX",
-                          "DEIXIS_SHARD_COUNT", "DEIXIS_TEST_THROW_TASK", "DEIXIS_TEST_CRASH_TASK",
-                          "DEIXIS_TEST_TASK_DELAY_MS"})
-      unsetenv(k);
-    for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
-    if (chdir(cwd.c_str()) != 0) _exit(127);
-    const int o = open(c.out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = open(c.err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int in = open("/dev/null", O_RDONLY);
-    dup2(o, 1), dup2(e, 2), dup2(in, 0);
-    std::vector<std::string> copy = args;
-    std::string bin = test::deixis_binary();
-    std::vector<char*> argv{bin.data()};
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execve(bin.c_str(), argv.data(), environ);
-    _exit(127);
-  }
-  return c;
+  test::ChildOptions opt;
+  opt.cwd = cwd;
+  opt.env = env;
+  return test::spawn_deixis(args, opt);
 }
 
-struct Done {
-  int exit_code = -1, signal = 0;
-  std::string out, err;
-};
-
-Done wait_for(const Child& c) {
-  int status = 0;
-  waitpid(c.pid, &status, 0);
-  Done d;
-  if (WIFEXITED(status)) d.exit_code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) d.signal = WTERMSIG(status);
-  d.out = read_file(c.out_path);
-  d.err = read_file(c.err_path);
-  return d;
-}
+Done wait_for(const Child& c) { return test::wait_deixis(c); }
 
 Done deixis(const std::vector<std::string>& args, const std::map<std::string, std::string>& env = {},
             const std::string& cwd = test::source_dir()) {
