@@ -211,6 +211,17 @@ TEST(Sonar, CornersModelMissesLongFlatWall) {
   EXPECT_NEAR(e2.range[3], 3.0 / std::cos(deg2rad(30)), 1e-9);  // exact: the wall at the cone's 30 deg edge
 }
 
+// n walls starting in [-half, half]^2, random directions, lengths in [min_len, min_len + spread).
+std::vector<geo::Segment> random_walls(Rng& rng, int n, double half, double min_len, double spread) {
+  std::vector<geo::Segment> walls;
+  for (int k = 0; k < n; ++k) {
+    const double x = rng.uniform() * 2 * half - half, y = rng.uniform() * 2 * half - half;
+    const double a = rng.uniform() * 2 * kPi, l = min_len + rng.uniform() * spread;
+    walls.push_back({x, y, x + l * std::cos(a), y + l * std::sin(a)});
+  }
+  return walls;
+}
+
 TEST(Sonar, ExactMatchesDenseSampling) {
   // Random walls around the robot: each exact reading equals the minimum over
   // densely sampled wall points inside the cone (to the sampling resolution).
@@ -218,12 +229,7 @@ TEST(Sonar, ExactMatchesDenseSampling) {
   const auto cfg = config();
   const SonarRing ring(cfg);
   for (int trial = 0; trial < 40; ++trial) {
-    std::vector<geo::Segment> walls;
-    for (int k = 0; k < 6; ++k) {
-      const double x = rng.uniform() * 10 - 5, y = rng.uniform() * 10 - 5;
-      const double a = rng.uniform() * 2 * kPi, l = 0.2 + rng.uniform() * 4;
-      walls.push_back({x, y, x + l * std::cos(a), y + l * std::sin(a)});
-    }
+    std::vector<geo::Segment> walls = random_walls(rng, 6, 5, 0.2, 4);
     const double heading = rng.uniform() * 2 * kPi;
     const geo::WallIndex index(walls);
     SonarScan s;
@@ -257,12 +263,7 @@ TEST(Sonar, ExactMatchesBruteForceReference) {
     const auto cfg = config(r.count, r.cone_deg);
     const SonarRing ring(cfg);
     for (int trial = 0; trial < 300; ++trial) {
-      std::vector<geo::Segment> walls;
-      for (int k = 0; k < 8; ++k) {
-        const double x = rng.uniform() * 14 - 7, y = rng.uniform() * 14 - 7;
-        const double a = rng.uniform() * 2 * kPi, l = 0.05 + rng.uniform() * 6;
-        walls.push_back({x, y, x + l * std::cos(a), y + l * std::sin(a)});
-      }
+      std::vector<geo::Segment> walls = random_walls(rng, 8, 7, 0.05, 6);
       // A radial wall, and a wall whose end sits exactly on a 15 degree line.
       const double ra = deg2rad(15.0 * static_cast<int>(rng.uniform() * 24));
       walls.push_back({1.5 * std::cos(ra), 1.5 * std::sin(ra), 3 * std::cos(ra), 3 * std::sin(ra)});
