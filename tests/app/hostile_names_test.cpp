@@ -84,7 +84,8 @@ void expect_only_svg_tags(const std::string& svg, const std::string& what) {
   }
 }
 
-// The names as they must appear in HTML/XML text.
+// The names as they must appear in HTML/XML text. Written out here rather than
+// calling render::xml_escape, so the escaper is not checked against itself.
 std::string xml(const std::string& s) {
   std::string out;
   for (char c : s) {
