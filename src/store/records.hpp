@@ -34,9 +34,20 @@ struct PlanInfo {
   double reference_length_m = -1;  // geometric shortest path for the robot disc; -1 if unreachable
   double nominal_path_length_m = 0;
   std::uint64_t expansions = 0;    // search nodes expanded
-  std::uint64_t sim_steps = 0;     // control steps simulated while planning
+  std::uint64_t sim_steps = 0;     // control steps simulated while planning (search and validation)
   std::uint64_t cache_hits = 0, cache_misses = 0;
   double plan_wall_s = 0;          // wall-clock seconds spent planning (not part of results identity)
+  // The trusted-catalog fields (schema 3).
+  std::string budget;              // budget_exhausted: the budget that ran out (max_expansions | max_plan_steps); else ""
+  double best_distance_m = -1;     // m, closest any searched state came to the goal disc (0 inside); -1 not searched
+  int max_commands = 0;            // the command bound this search used (after max_commands: auto)
+  int candidates = 0;              // complete candidate plans validated
+  std::uint64_t rollouts = 0;      // noisy validation rollouts run (all candidates)
+  std::uint64_t rollout_steps = 0; // control steps of those rollouts (part of sim_steps)
+  int validation_runs = 0;         // rollouts of the chosen plan
+  int validation_successes = 0;    // of those, reached the goal
+  double success_lb = -1;          // Wilson 95% lower bound of the chosen plan's validation; -1 without a plan
+  bool accepted = false;           // the chosen plan's lower bound met planner.min_success
 };
 
 // One noisy execution of the plan.
