@@ -16,6 +16,7 @@
 #include "geometry/free_space.hpp"
 #include "geometry/spl.hpp"
 #include "plan/planner.hpp"
+#include "app/planner_options.hpp"
 #include "load/environment_file.hpp"
 #include "load/primitives_file.hpp"
 #include "load/robot_file.hpp"
@@ -30,7 +31,7 @@ struct EpisodeArgs {
   std::string env, start, goal, commands, set, robot = "crisman1993", catalog_dir = "catalog", trace, svg, noise = "on";
   std::vector<std::string> params;
   std::uint64_t seed = 1;
-  int max_commands = 6, max_expansions = 400;
+  PlannerArgs planner;
   bool json = false;
 };
 
@@ -79,11 +80,9 @@ int run_episode(const EpisodeArgs& a) {
     if (!set) throw std::invalid_argument(fmt::format("no primitive set named '{}' in {}/primitives.yaml", a.set, a.catalog_dir));
     if (!goal) throw std::invalid_argument("--set plans to a goal: give --goal");
     const auto fs = plan::build_free_space(env, robot.radius);
-    plan::Bounds b;
-    b.max_commands = a.max_commands;
-    b.max_expansions = a.max_expansions;
     plan::EdgeCache cache;
-    planned = plan::Planner(sim, fs, b, &cache).plan(*start, *goal, *set);
+    planned = plan::Planner(sim, fs, to_bounds(a.planner, a.noise == "on"), &cache)
+                  .plan(*start, *goal, *set, pair_seed(a.planner, env, start->id, goal->id));
     cmds = planned->commands;
   } else {
     std::string err;
@@ -141,6 +140,16 @@ int run_episode(const EpisodeArgs& a) {
       j["reference_length_m"] = planned->reference_length_m;
       j["spl"] = geo::spl(success, planned->reference_length_m, r.path_length_m);
       j["plan_expansions"] = planned->expansions;
+      j["plan_budget"] = planned->budget;
+      j["plan_best_distance_m"] = planned->best_distance_m;
+      j["plan_max_commands"] = planned->max_commands;
+      j["plan_candidates"] = planned->candidates;
+      j["plan_rollouts"] = planned->rollouts;
+      j["plan_sim_steps"] = planned->sim_steps;
+      j["plan_validation_runs"] = planned->validation.runs;
+      j["plan_validation_successes"] = planned->validation.successes;
+      j["plan_success_lb"] = planned->validation.lower;
+      j["plan_accepted"] = planned->validation.accepted;
     }
     j["commands_completed"] = r.commands_completed;
     j["sim_time_s"] = r.sim_time_s;
@@ -170,8 +179,7 @@ void add_episode(CLI::App& app, int& exit_code) {
   auto* commands = cmd->add_option("--commands", a->commands, "Commands P:L[,P:L...], e.g. approach:tv (go_between:L1+L2)");
   auto* set = cmd->add_option("--set", a->set, "Plan with this primitive set, then execute the plan");
   commands->excludes(set);
-  cmd->add_option("--max-commands", a->max_commands, "Planner bound: longest plan")->capture_default_str();
-  cmd->add_option("--max-expansions", a->max_expansions, "Planner bound: states expanded")->capture_default_str();
+  add_planner_options(cmd, a->planner);
   cmd->add_option("--robot", a->robot, "Robot profile name or file")->capture_default_str();
   cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/)")->capture_default_str();
   cmd->add_option("--param", a->params, "Override KEY=VALUE, e.g. robot.joints.head_pan.rate=5 (repeatable)");

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/planner_options.hpp"
 #include "experiment/overrides.hpp"
 #include "geometry/free_space.hpp"
 #include "load/environment_file.hpp"
@@ -19,7 +20,8 @@ void add_plan(CLI::App& app, int& exit_code) {
   struct Args {
     std::string env, start, goal, set = "full", robot = "crisman1993", catalog_dir = "catalog";
     std::vector<std::string> params;
-    int max_commands = 6, max_expansions = 400;
+    PlannerArgs planner;
+    std::string noise = "on";
     bool json = false;
   };
   auto a = std::make_shared<Args>();
@@ -31,8 +33,10 @@ void add_plan(CLI::App& app, int& exit_code) {
   cmd->add_option("--robot", a->robot, "Robot profile name or file")->capture_default_str();
   cmd->add_option("--catalog", a->catalog_dir, "Catalog folder")->capture_default_str();
   cmd->add_option("--param", a->params, "Override KEY=VALUE (repeatable)");
-  cmd->add_option("--max-commands", a->max_commands, "Longest plan")->capture_default_str();
-  cmd->add_option("--max-expansions", a->max_expansions, "States expanded")->capture_default_str();
+  add_planner_options(cmd, a->planner);
+  cmd->add_option("--noise", a->noise, "Validate candidate plans under noise (off: one noise-free run)")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print JSON");
   cmd->callback([a, &exit_code] {
     const auto env = load::load_environment(a->env);
@@ -51,15 +55,19 @@ void add_plan(CLI::App& app, int& exit_code) {
     const world::World world(env);
     const sim::Simulator sim(world, robot, catalog);
     const auto fs = plan::build_free_space(env, robot.radius);
-    plan::Bounds b;
-    b.max_commands = a->max_commands;
-    b.max_expansions = a->max_expansions;
     plan::EdgeCache cache;
-    const auto p = plan::Planner(sim, fs, b, &cache).plan(*start, *goal, *set);
+    const auto p = plan::Planner(sim, fs, to_bounds(a->planner, a->noise == "on"), &cache)
+                       .plan(*start, *goal, *set, pair_seed(a->planner, env, start->id, goal->id));
     if (a->json) {
       nlohmann::json j{{"status", plan::to_string(p.status)}, {"detail", p.detail},
                        {"words", plan::plan_in_words(p.commands, env)}, {"reference_length_m", p.reference_length_m},
-                       {"nominal_path_length_m", p.nominal_path_length_m}, {"expansions", p.expansions}};
+                       {"nominal_path_length_m", p.nominal_path_length_m}, {"expansions", p.expansions},
+                       {"plan_status", plan::to_string(p.status)}, {"budget", p.budget},
+                       {"best_distance_m", p.best_distance_m}, {"max_commands", p.max_commands},
+                       {"candidates", p.candidates}, {"rollouts", p.rollouts}, {"sim_steps", p.sim_steps},
+                       {"validation_runs", p.validation.runs}, {"validation_successes", p.validation.successes},
+                       {"success_lb", p.validation.lower}, {"accepted", p.validation.accepted},
+                       {"chosen_from", p.chosen_from}};
       j["commands"] = nlohmann::json::array();
       for (const auto& c : p.commands) j["commands"].push_back({{"primitive", c.primitive}, {"landmarks", c.landmarks}});
       std::printf("%s\n", j.dump(2).c_str());

@@ -10,5 +10,6 @@ repetitions: 10
 seed: 1
 traces: 1            # repetitions per task that keep a trace for the report
 planner:
-  max_commands: 6
-  max_expansions: 400
+  max_commands: auto     # per pair, from its reference length and the tracking range (at least 6)
+  # budgets per pair and set (defaults): max_expansions 6000, max_plan_steps 3000000;
+  # candidates validated with 20 noisy rollouts, accepted at a 95% lower bound >= 0.8

@@ -49,6 +49,14 @@ std::uint64_t task_hash(std::uint64_t seed, const std::string& environment, cons
   return h.digest();
 }
 
+std::uint64_t pair_hash(std::uint64_t seed, const std::string& environment, const std::string& env_hash,
+                        const std::string& start, const std::string& goal, const std::string& sweep_point_json) {
+  StableHasher h;
+  h.add(std::string_view("deixis.pair.v1")).add(seed).add(environment).add(env_hash).add(start).add(goal)
+      .add(sweep_point_json);
+  return h.digest();
+}
+
 std::uint64_t repetition_seed(const std::string& task_id, int repetition) {
   StableHasher h;
   h.add(task_id).add(static_cast<std::uint64_t>(repetition));
@@ -80,6 +88,8 @@ std::vector<Task> expand(const Spec& spec, const std::vector<SweepPoint>& points
             Task t;
             t.hash = task_hash(spec.seed, env.name, env.file_hash, s.id, g.id, set, points[p].json);
             t.id = hex64(t.hash);
+            t.pair_hash = pair_hash(spec.seed, env.name, env.file_hash, s.id, g.id, points[p].json);
+            t.pair_id = hex64(t.pair_hash);
             t.env = e;
             t.point = p;
             t.start = s.id;
@@ -133,11 +143,21 @@ std::string config_json(const Spec& spec) {
   for (const auto& [name, e] : spec.catalog.primitives)
     for (const auto& k : e.impl->keys()) cp[name + "." + k] = primitives::get_param(spec.catalog, name + "." + k);
   j["catalog"] = cat;
-  j["planner"] = {{"max_commands", spec.planner.max_commands},
-                  {"max_expansions", spec.planner.max_expansions},
-                  {"max_candidates", spec.planner.max_candidates},
-                  {"quantum_xy", spec.planner.quantum_xy},
-                  {"quantum_heading", spec.planner.quantum_heading}};
+  const auto& b = spec.planner;
+  j["planner"] = {{"max_commands", b.max_commands},
+                  {"max_commands_auto", b.max_commands_auto},
+                  {"max_expansions", b.max_expansions},
+                  {"max_plan_steps", b.max_plan_steps},
+                  {"max_candidates", b.max_candidates},
+                  {"dedup_xy", b.dedup_xy},
+                  {"dedup_heading", b.dedup_heading},
+                  {"dedup_time", b.dedup_time},
+                  {"max_gap", b.max_gap},
+                  {"validate_noise", b.validate_noise},
+                  {"validation_runs", b.validation_runs},
+                  {"min_success", b.min_success},
+                  {"max_validated", b.max_validated},
+                  {"planner_version", 2}};
   j["episode"] = {{"max_time_s", spec.episode.max_time_s}, {"max_steps", spec.episode.max_steps}};
   auto& params = j["params"] = json::object();
   for (const auto& [k, v] : spec.params) params[k] = v;

@@ -36,6 +36,10 @@ struct Task {
   std::size_t point = 0;     // index into sweep_points(spec)
   std::string start, goal;   // ids
   std::string primitive_set; // set name
+  // The pair's identity without the set: evaluation noise is seeded from it,
+  // so two sets that choose the same plan get identical runs (paired comparisons).
+  std::uint64_t pair_hash = 0;
+  std::string pair_id;       // 16 lowercase hex digits of pair_hash
 };
 
 // Order: environments as listed, then sweep points, starts and goals in file
@@ -46,7 +50,11 @@ std::vector<Task> expand(const Spec& spec, const std::vector<SweepPoint>& points
 std::uint64_t task_hash(std::uint64_t seed, const std::string& environment, const std::string& env_hash,
                         const std::string& start, const std::string& goal, const std::string& primitive_set,
                         const std::string& sweep_point_json);
-// Noise seed of one repetition: StableHasher(task id, repetition).
+// Identity of a start-goal pair at a sweep point, independent of the primitive set.
+std::uint64_t pair_hash(std::uint64_t seed, const std::string& environment, const std::string& env_hash,
+                        const std::string& start, const std::string& goal, const std::string& sweep_point_json);
+// Noise seed of one repetition: StableHasher(id, repetition), where the runner
+// passes the pair id (Task::pair_id), not the task id.
 std::uint64_t repetition_seed(const std::string& task_id, int repetition);
 
 // Tasks of shard k of n (0 <= k < n): hash % n == k.

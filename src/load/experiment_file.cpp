@@ -69,6 +69,45 @@ std::optional<double> positive_up_to(Ctx& ctx, const YAML::Node& n, const std::s
   return v;
 }
 
+// $.planner: the operator model's bounds, budgets and validation (docs/experiments.md).
+void read_planner(Ctx& ctx, const YAML::Node& n, plan::Bounds& b) {
+  MapReader p(ctx, n, "$.planner");
+  if (auto x = p.get("max_commands", false)) {
+    if (x->IsScalar() && x->Scalar() == "auto") b.max_commands_auto = true;
+    else if (auto v = int_in(ctx, *x, "$.planner.max_commands", 1, 40)) b.max_commands = static_cast<int>(*v);
+  }
+  if (auto x = p.get("max_expansions", false))
+    if (auto v = int_in(ctx, *x, "$.planner.max_expansions", 1, 100000000)) b.max_expansions = static_cast<std::uint64_t>(*v);
+  if (auto x = p.get("max_plan_steps", false))
+    if (auto v = int_in(ctx, *x, "$.planner.max_plan_steps", 1, 100000000000LL)) b.max_plan_steps = static_cast<std::uint64_t>(*v);
+  if (auto x = p.get("max_candidates", false))
+    if (auto v = int_in(ctx, *x, "$.planner.max_candidates", 1, 1000)) b.max_candidates = static_cast<int>(*v);
+  // quantum_*: the older names of the place quantization.
+  for (const char* key : {"dedup_xy_m", "quantum_xy_m"})
+    if (auto x = p.get(key, false))
+      if (auto v = positive_up_to(ctx, *x, fmt::format("$.planner.{}", key), 10.0)) b.dedup_xy = *v;
+  for (const char* key : {"dedup_heading_deg", "quantum_heading_deg"})
+    if (auto x = p.get(key, false))
+      if (auto v = positive_up_to(ctx, *x, fmt::format("$.planner.{}", key), 180.0)) b.dedup_heading = deg2rad(*v);
+  if (auto x = p.get("dedup_time_s", false))
+    if (auto v = positive_up_to(ctx, *x, "$.planner.dedup_time_s", 60.0)) b.dedup_time = *v;
+  if (auto x = p.get("max_gap_m", false))
+    if (auto v = positive_up_to(ctx, *x, "$.planner.max_gap_m", 100.0)) b.max_gap = *v;
+  if (auto x = p.get("validate", false))
+    if (auto v = read_bool(ctx, *x, "$.planner.validate")) b.validate_noise = *v;
+  if (auto x = p.get("validation_runs", false))
+    if (auto v = int_in(ctx, *x, "$.planner.validation_runs", 1, 1000)) b.validation_runs = static_cast<int>(*v);
+  if (auto x = p.get("min_success", false)) {
+    if (auto v = read_number(ctx, *x, "$.planner.min_success")) {
+      if (*v < 0 || *v > 1) ctx.error(*x, "$.planner.min_success", fmt::format("must be within [0, 1], not {}", *v));
+      else b.min_success = *v;
+    }
+  }
+  if (auto x = p.get("max_validated", false))
+    if (auto v = int_in(ctx, *x, "$.planner.max_validated", 1, 10000)) b.max_validated = static_cast<int>(*v);
+  p.finish();
+}
+
 bool safe_name(const std::string& s) {
   if (s.empty() || s.size() > 100 || s[0] == '.' || s[0] == '-') return false;
   for (unsigned char c : s)
@@ -204,21 +243,7 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
         ctx.error(*n, "$.traces", fmt::format("traces ({}) cannot exceed repetitions ({})", *v, spec.repetitions));
       spec.traces = static_cast<int>(*v);
     }
-  if (auto n = m.get("planner", false)) {
-    MapReader p(ctx, *n, "$.planner");
-    auto& b = spec.planner;
-    if (auto x = p.get("max_commands", false))
-      if (auto v = int_in(ctx, *x, "$.planner.max_commands", 1, 20)) b.max_commands = static_cast<int>(*v);
-    if (auto x = p.get("max_expansions", false))
-      if (auto v = int_in(ctx, *x, "$.planner.max_expansions", 1, 10000000)) b.max_expansions = static_cast<int>(*v);
-    if (auto x = p.get("max_candidates", false))
-      if (auto v = int_in(ctx, *x, "$.planner.max_candidates", 1, 1000)) b.max_candidates = static_cast<int>(*v);
-    if (auto x = p.get("quantum_xy_m", false))
-      if (auto v = positive_up_to(ctx, *x, "$.planner.quantum_xy_m", 10.0)) b.quantum_xy = *v;
-    if (auto x = p.get("quantum_heading_deg", false))
-      if (auto v = positive_up_to(ctx, *x, "$.planner.quantum_heading_deg", 180.0)) b.quantum_heading = deg2rad(*v);
-    p.finish();
-  }
+  if (auto n = m.get("planner", false)) read_planner(ctx, *n, spec.planner);
   if (auto n = m.get("episode", false)) {
     MapReader p(ctx, *n, "$.episode");
     if (auto x = p.get("max_time_s", false))

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <tuple>
 #include <unordered_map>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "common/angles.hpp"
+#include "common/hash.hpp"
+#include "common/stats.hpp"
 #include "sensors/camera.hpp"
 
 namespace deixis::plan {
@@ -19,50 +22,20 @@ const char* to_string(Status s) {
     case Status::unreachable: return "unreachable";
     case Status::no_visible_landmark: return "no_visible_landmark";
     case Status::no_plan: return "no_plan";
+    case Status::budget_exhausted: return "budget_exhausted";
   }
   return "unknown";
 }
 
-bool EdgeCache::get_or_compute(const std::string& key, Edge& out, const std::function<Edge()>& compute) {
-  std::unique_lock<std::mutex> lock(mu_);
-  for (;;) {
-    auto it = map_.find(key);
-    if (it == map_.end()) break;
-    if (it->second.ready) {
-      out = it->second.edge;
-      return true;
-    }
-    done_.wait(lock);  // in flight on another thread (or erased after it threw)
-  }
-  map_.emplace(key, Slot{});
-  lock.unlock();
-  Edge e;
-  try {
-    e = compute();
-  } catch (...) {
-    lock.lock();
-    map_.erase(key);
-    done_.notify_all();
-    throw;
-  }
-  lock.lock();
-  map_[key] = {e, true};
-  done_.notify_all();
-  out = e;
-  return false;
-}
-
-std::size_t EdgeCache::size() const {
-  std::lock_guard<std::mutex> lock(mu_);
-  return map_.size();
-}
-
-Planner::Planner(const sim::Simulator& sim, const geo::FreeSpace& fs, Bounds b, EdgeCache* cache)
-    : sim_(sim), fs_(fs), bounds_(b), cache_(cache) {}
-
 namespace {
 
-constexpr int kMaxVerifications = 8;  // goal states whose command list fails the nominal check from the true start
+// max_commands: auto. A command moves the robot at most about a tracking
+// range; in real rooms (detours, landmarks off the route) about half of one,
+// hence two commands per tracking range of the shortest path, plus two for
+// the first and last legs. The cap keeps a long corridor's search finite.
+constexpr double kAutoCommandsPerTrackingRange = 2.0;
+constexpr int kAutoExtraCommands = 2;
+constexpr int kAutoMaxCommands = 24;
 
 bool has_moving(const world::Environment& env) {
   for (const auto& l : env.landmarks)
@@ -70,27 +43,71 @@ bool has_moving(const world::Environment& env) {
   return false;
 }
 
-struct Quant {
+// A place: the planner's model counts states this close as one.
+struct Place {
   long long ix, iy, ih, it;
-  bool operator==(const Quant&) const = default;
+  bool operator==(const Place&) const = default;
 };
-struct QuantHash {
-  size_t operator()(const Quant& q) const {
-    std::uint64_t h = 1469598103934665603ULL;
-    for (long long v : {q.ix, q.iy, q.ih, q.it}) h = (h ^ static_cast<std::uint64_t>(v)) * 1099511628211ULL;
-    return static_cast<size_t>(h);
+struct PlaceHash {
+  size_t operator()(const Place& p) const {
+    StableHasher h;
+    h.add(static_cast<std::uint64_t>(p.ix)).add(static_cast<std::uint64_t>(p.iy));
+    h.add(static_cast<std::uint64_t>(p.ih)).add(static_cast<std::uint64_t>(p.it));
+    return static_cast<size_t>(h.digest());
   }
 };
 
 struct Node {
-  sim::RobotState state;  // snapped
-  int depth = 0;
+  sim::RobotState state;  // the actual end state of the command that led here
+  int depth = 0;          // commands so far
   double cost = 0;        // m driven so far
   int parent = -1;
   sim::Command via;
 };
 
+// Every field of a state, exactly: an edge is cached only for the very same state.
+std::string state_key(const sim::RobotState& s) {
+  return fmt::format("{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a}", s.x, s.y, s.heading, s.heading_rate,
+                     s.speed, s.cam_left.angle, s.cam_left.velocity, s.cam_right.angle, s.cam_right.velocity,
+                     s.head.angle, s.head.velocity, s.time);
+}
+
+std::string commands_key(const std::vector<sim::Command>& cmds) {
+  std::string k;
+  for (const auto& c : cmds) k += sim::to_string(c) + ";";
+  return k;
+}
+
+std::vector<std::string> sorted_set(std::vector<std::string> set) {
+  std::sort(set.begin(), set.end());
+  set.erase(std::unique(set.begin(), set.end()), set.end());
+  return set;
+}
+
+// A candidate plan and how it validated.
+struct Candidate {
+  std::vector<sim::Command> commands;
+  Validation v;
+  std::string from;  // "" own search, else the subset set's name
+};
+
+// Robustness first (lower bound), then fewer commands, then a shorter nominal path.
+bool better(const Candidate& a, const Candidate& b) {
+  if (a.v.accepted != b.v.accepted) return a.v.accepted;
+  if (a.v.lower != b.v.lower) return a.v.lower > b.v.lower;
+  if (a.commands.size() != b.commands.size()) return a.commands.size() < b.commands.size();
+  return a.v.nominal_path_length_m < b.v.nominal_path_length_m;
+}
+
 }  // namespace
+
+Planner::Planner(const sim::Simulator& sim, const geo::FreeSpace& fs, Bounds b, EdgeCache* cache, PlanMemo* memo)
+    : sim_(sim), fs_(fs), bounds_(b), cache_(cache), memo_(memo) {
+  if (!memo_) {
+    own_memo_ = std::make_unique<PlanMemo>();
+    memo_ = own_memo_.get();
+  }
+}
 
 std::vector<std::string> Planner::visible_landmarks(const sim::RobotState& s) const {
   const auto& env = sim_.world().env();
@@ -112,11 +129,81 @@ std::vector<std::string> Planner::visible_landmarks(const sim::RobotState& s) co
   return ids;
 }
 
+double Planner::reach(const std::vector<std::string>& set) const {
+  const auto& P = sim_.profile();
+  double d = 0;
+  for (const auto& name : set) {
+    const auto* e = sim_.catalog().find(name);
+    if (!e || !e->impl->moves()) continue;
+    // Never farther than the top speed for the command's whole time-out; with
+    // landmarks that stand still, the primitive's own (tighter) bound.
+    const double kinematic = P.max_speed * e->params.timeout;
+    const double own = has_moving(sim_.world().env()) ? kinematic : e->impl->reach(e->params, P.tracking_range);
+    d = std::max(d, std::min(kinematic, own));
+  }
+  return d;
+}
+
+int Planner::command_bound(double reference_length_m) const {
+  if (!bounds_.max_commands_auto || reference_length_m < 0) return bounds_.max_commands;
+  const double per = sim_.profile().tracking_range / kAutoCommandsPerTrackingRange;
+  const int k = static_cast<int>(std::ceil(reference_length_m / per)) + kAutoExtraCommands;
+  return std::clamp(k, bounds_.max_commands, std::max(bounds_.max_commands, kAutoMaxCommands));
+}
+
+Validation Planner::validate(const world::Start& start, const world::Goal& goal, const std::vector<sim::Command>& cmds,
+                             std::uint64_t pair_seed) const {
+  const std::string key = fmt::format("{}|{}|{}|{}", hex64(pair_seed), start.id, goal.id, commands_key(cmds));
+  Validation out;
+  memo_->validations.get_or_compute(key, out, [&] {
+    Validation v;
+    const sim::RobotState s0 = sim::start_state(start);
+    sim::Options nominal;
+    nominal.noise = false;
+    const auto n = sim_.run(s0, cmds, nominal, &goal);
+    v.steps += n.steps;
+    v.nominal_reached = n.outcome == sim::Outcome::reached;
+    v.nominal_path_length_m = n.path_length_m;
+    v.nominal_time_s = n.sim_time_s;
+    if (!bounds_.validate_noise) {
+      v.runs = 1;
+      v.successes = v.nominal_reached ? 1 : 0;
+      v.lower = v.successes;  // deterministic: no uncertainty
+      v.accepted = v.nominal_reached;
+      return v;
+    }
+    const int N = bounds_.validation_runs;
+    // The fewest successes out of N whose lower bound meets the threshold:
+    // the sequential test stops as soon as that is reached or out of reach.
+    int needed = N + 1;
+    for (int s = 0; s <= N; ++s)
+      if (wilson(s, N).lo >= bounds_.min_success) {
+        needed = s;
+        break;
+      }
+    for (int k = 0; k < N; ++k) {
+      if (v.successes >= needed || v.successes + (N - k) < needed) break;
+      StableHasher h;
+      h.add(std::string_view("deixis.validate.v1")).add(pair_seed).add(commands_key(cmds)).add(static_cast<std::uint64_t>(k));
+      sim::Options opt;
+      opt.noise = true;
+      opt.seed = h.digest();
+      const auto r = sim_.run(s0, cmds, opt, &goal);
+      v.steps += r.steps;
+      ++v.runs;
+      if (r.outcome == sim::Outcome::reached) ++v.successes;
+    }
+    v.lower = v.runs > 0 ? wilson(v.successes, v.runs).lo : 0.0;
+    v.accepted = v.successes >= needed;
+    return v;
+  });
+  return out;
+}
+
 Plan Planner::search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
-                     int max_commands) const {
+                     std::uint64_t pair_seed) const {
   Plan out;
   const auto& env = sim_.world().env();
-  const double q = bounds_.quantum_xy, qh = bounds_.quantum_heading;
   const bool moving = has_moving(env);
 
   // The reference first: a goal the disc cannot reach is not searched.
@@ -128,6 +215,8 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     return out;
   }
   out.reference_length_m = ref.length_m;
+  out.max_commands = command_bound(ref.length_m);
+  const int K = out.max_commands;
 
   const sim::RobotState s0 = sim::start_state(start);
   if (visible_landmarks(s0).empty()) {
@@ -136,28 +225,29 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     return out;
   }
 
-  auto quantize = [&](const sim::RobotState& s) {
-    return Quant{std::llround(s.x / q), std::llround(s.y / q), std::llround(wrap_pi(s.heading) / qh) % std::llround(2 * kPi / qh),
-                 moving ? std::llround(s.time / 0.5) : 0};
+  const double D = reach(set);
+  auto gap = [&](const sim::RobotState& s) {
+    return std::max(0.0, std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) - goal.radius);
   };
-  auto snap = [&](const sim::RobotState& s) {
-    const Quant k = quantize(s);
-    sim::RobotState r;  // stopped, head and cameras centred: the operator re-points from here
-    r.x = k.ix * q;
-    r.y = k.iy * q;
-    r.heading = wrap_pi(k.ih * qh);
-    r.time = moving ? k.it * 0.5 : 0.0;
-    return r;
+  auto in_goal = [&](const sim::RobotState& s) { return std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) <= goal.radius; };
+  // Admissible: a command moves the robot at most D, and every plan from a
+  // state needs at least one more command.
+  auto h = [&](const sim::RobotState& s) {
+    return D > 0 ? std::max(1, static_cast<int>(std::ceil(gap(s) / D - 1e-9))) : 1;
   };
-  auto in_goal = [&](const sim::RobotState& s) {
-    return std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) <= goal.radius;
+  auto place = [&](const sim::RobotState& s) {
+    const double qh = bounds_.dedup_heading;
+    return Place{std::llround(s.x / bounds_.dedup_xy), std::llround(s.y / bounds_.dedup_xy),
+                 std::llround(wrap_pi(s.heading) / qh) % std::llround(2 * kPi / qh),
+                 moving ? std::llround(s.time / bounds_.dedup_time) : 0};
   };
 
   // Candidate commands from a state: each primitive of the set on each visible
-  // landmark (pairs of nearby landmarks for two-landmark primitives), nearest first.
+  // landmark (pairs of nearby landmarks for two-landmark primitives), nearest
+  // first, every primitive of the set for each landmark.
   auto candidates = [&](const sim::RobotState& s) {
-    const auto vis = visible_landmarks(s);  // nearest first
-    std::vector<std::pair<size_t, sim::Command>> ranked;  // (rank of the nearest landmark used, command)
+    const auto vis = visible_landmarks(s);
+    std::vector<std::pair<size_t, sim::Command>> ranked;  // (rank of the farther landmark used, command)
     for (const auto& pname : set) {
       const auto* e = sim_.catalog().find(pname);
       // Goals are positions: a primitive that only turns cannot bring one closer.
@@ -169,14 +259,11 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
           for (size_t j = i + 1; j < vis.size(); ++j) {
             const auto* a = env.find_landmark(vis[i]);
             const auto* b = env.find_landmark(vis[j]);
-            const double gap = (world::landmark_position(*a, s.time) - world::landmark_position(*b, s.time)).norm();
-            // A pair worth driving between: wider than the robot, narrower than a hall.
-            if (gap > 2 * sim_.profile().radius && gap < 4.0) ranked.push_back({j, {pname, {vis[i], vis[j]}}});
+            const double w = (world::landmark_position(*a, s.time) - world::landmark_position(*b, s.time)).norm();
+            if (w > 2 * sim_.profile().radius && w < bounds_.max_gap) ranked.push_back({j, {pname, {vis[i], vis[j]}}});
           }
       }
     }
-    // Nearest landmarks first, every primitive of the set for each, so a larger
-    // set never crowds out the commands a smaller set would try.
     std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     std::vector<sim::Command> cmds;
     for (auto& [r, c] : ranked) {
@@ -186,136 +273,172 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     return cmds;
   };
 
-  auto edge = [&](const sim::RobotState& from, const sim::Command& c, EdgeCache::Edge& e) {
-    const Quant k = quantize(from);
-    std::string key = fmt::format("{},{},{},{}|{}", k.ix, k.iy, k.ih, k.it, sim::to_string(c));
-    // The true start is not snapped: key it exactly, else a snapped state of
-    // another pair in the same cell shares its edges and the order in which
-    // tasks ran (threads, shards) would decide the plan.
-    const sim::RobotState sn = snap(from);
-    if (sn.x != from.x || sn.y != from.y || sn.heading != from.heading || sn.time != from.time)
-      key = fmt::format("start {:a},{:a},{:a},{:a}|{}", from.x, from.y, from.heading, from.time, sim::to_string(c));
+  auto edge = [&](const sim::RobotState& from, const sim::Command& c) {
+    EdgeCache::Edge e;
     auto simulate = [&] {
       sim::RobotState s = from;
       const auto r = sim_.run_command(s, c, nullptr, nullptr, 0);
-      out.sim_steps += r.steps;
       return EdgeCache::Edge{r.outcome, s, r.path_length, r.duration, r.min_clearance, r.steps};
     };
-    const bool hit = cache_ ? cache_->get_or_compute(key, e, simulate) : (e = simulate(), false);
+    const bool hit = cache_ ? cache_->get_or_compute(state_key(from) + "|" + sim::to_string(c), e, simulate)
+                            : (e = simulate(), false);
     ++(hit ? out.cache_hits : out.cache_misses);
+    out.sim_steps += e.steps;  // counted whether cached or not: the budget must not depend on other tasks
+    return e;
   };
 
   std::vector<Node> nodes;
-  std::unordered_map<Quant, double, QuantHash> best;  // place (coarse quantum) -> cheapest (at the lowest depth)
-  auto place = [&](const sim::RobotState& s) {
-    return Quant{std::llround(s.x / bounds_.dedup_xy), std::llround(s.y / bounds_.dedup_xy),
-                 std::llround(wrap_pi(s.heading) / bounds_.dedup_heading) % std::llround(2 * kPi / bounds_.dedup_heading),
-                 moving ? std::llround(s.time / 0.5) : 0};
-  };
-  using Item = std::tuple<int, double, int>;          // depth, cost + heuristic, node index
+  std::unordered_map<Place, int, PlaceHash> depth_of;  // place -> lowest depth it was reached at
+  // Open list: fewest commands in total first (depth + h), then deeper, then
+  // the shortest estimated path (driven + straight-line gap), then first made.
+  using Item = std::tuple<int, int, double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  auto h = [&](const sim::RobotState& s) {
-    return std::max(0.0, std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) - goal.radius);
+  auto push = [&](Node n) {
+    const int f = n.depth + h(n.state);
+    const double g = n.cost + gap(n.state);
+    nodes.push_back(std::move(n));
+    open.emplace(f, -nodes.back().depth, g, static_cast<int>(nodes.size()) - 1);
   };
-  nodes.push_back({s0, 0, 0.0, -1, {}});
-  open.emplace(0, h(s0), 0);
-  int verifications = 0;
-  std::string last_failure;
+  out.best_distance_m = gap(s0);
+  nodes.reserve(1024);
+  push({s0, 0, 0.0, -1, {}});
+  depth_of[place(s0)] = 0;
 
-  while (!open.empty()) {
-    const auto [depth, f, idx] = open.top();
+  std::vector<Candidate> found;
+  bool done = false, violated = false;
+  std::string violation;
+  auto rebuild = [&](int idx, const sim::Command& last) {
+    std::vector<sim::Command> cmds{last};
+    for (int i = idx; nodes[i].parent >= 0; i = nodes[i].parent) cmds.push_back(nodes[i].via);
+    std::reverse(cmds.begin(), cmds.end());
+    return cmds;
+  };
+
+  while (!open.empty() && !done) {
+    const auto [f, negdepth, g, idx] = open.top();
+    (void)negdepth, (void)g;
     open.pop();
-    (void)f;
+    if (f > K) break;  // every state left needs more than max_commands: the bounds are exhausted
     const Node node = nodes[idx];
-    if (node.depth > 0 && in_goal(node.state)) {
-      // Rebuild the command list and confirm it from the true start (the search
-      // ran from snapped states).
-      std::vector<sim::Command> cmds;
-      for (int i = idx; nodes[i].parent >= 0; i = nodes[i].parent) cmds.push_back(nodes[i].via);
-      std::reverse(cmds.begin(), cmds.end());
-      sim::Options opt;
-      opt.noise = false;
-      const auto check = sim_.run(s0, cmds, opt, &goal);
-      out.sim_steps += check.steps;
-      if (check.outcome == sim::Outcome::reached) {
-        out.status = Status::found;
-        out.commands = std::move(cmds);
-        out.nominal_path_length_m = check.path_length_m;
-        out.nominal_time_s = check.sim_time_s;
-        out.detail = fmt::format("{} command{} found after {} expansions", out.commands.size(),
-                                 out.commands.size() == 1 ? "" : "s", out.expansions);
-        return out;
-      }
-      last_failure = fmt::format("{} failed its nominal check: {}", plan_in_words(cmds, env), check.detail);
-      if (++verifications >= kMaxVerifications) {
-        out.stopped_by = fmt::format("gave up after {} plans failed their nominal check", kMaxVerifications);
-        break;
-      }
-      continue;
+    if (depth_of[place(node.state)] < node.depth) continue;  // reached again with fewer commands
+    if (out.expansions >= bounds_.max_expansions) {
+      out.budget = "max_expansions";
+      break;
     }
-    if (node.depth >= max_commands) continue;
-    if (out.expansions >= static_cast<std::uint64_t>(bounds_.max_expansions)) {
-      out.stopped_by = fmt::format("the expansion budget (max_expansions {}) ran out", bounds_.max_expansions);
+    if (out.sim_steps >= bounds_.max_plan_steps) {
+      out.budget = "max_plan_steps";
       break;
     }
     ++out.expansions;
-    const sim::RobotState from = node.depth == 0 ? node.state : snap(node.state);
-    for (const auto& c : candidates(from)) {
-      EdgeCache::Edge e;
-      edge(from, c, e);
+    for (const auto& c : candidates(node.state)) {
+      const auto e = edge(node.state, c);
       if (e.outcome != sim::Outcome::reached) continue;
-      const Quant k = place(e.end);
-      const double cost = node.cost + e.path_length;
-      auto it = best.find(k);
-      if (it != best.end() && it->second <= cost) continue;
-      best[k] = cost;
-      nodes.push_back({e.end, node.depth + 1, cost, idx, c});
-      open.emplace(node.depth + 1, cost + h(e.end), static_cast<int>(nodes.size()) - 1);
+      const double moved = std::hypot(e.end.x - node.state.x, e.end.y - node.state.y);
+      if (moved > D + 1e-9 && !violated) {
+        violated = true;
+        violation = fmt::format("{} moved the robot {:.2f} m, farther than the bound {:.2f} m", sim::to_string(c), moved, D);
+      }
+      out.best_distance_m = std::min(out.best_distance_m, gap(e.end));
+      const int d = node.depth + 1;
+      if (in_goal(e.end)) {
+        // A complete candidate: judged from the true start under noise.
+        Candidate cand{rebuild(idx, c), {}, ""};
+        cand.v = validate(start, goal, cand.commands, pair_seed);
+        ++out.candidates;
+        out.rollouts += static_cast<std::uint64_t>(bounds_.validate_noise ? cand.v.runs : 0);
+        out.rollout_steps += cand.v.steps;
+        out.sim_steps += cand.v.steps;
+        if (cand.v.nominal_reached) {
+          found.push_back(std::move(cand));
+          // Candidates come in order of length, so none later can beat an
+          // accepted plan that no run failed: stop there.
+          const auto& v = found.back().v;
+          // (The sequential test stops an accepted run at the successes it
+          // needs, so no failure means the highest lower bound there is.)
+          if (v.accepted && v.successes == v.runs) done = true;
+        }
+        if (out.candidates >= bounds_.max_validated) done = true;
+        if (done) break;
+      }
+      if (d + h(e.end) > K) continue;  // cannot reach the goal within the bound from there
+      const Place p = place(e.end);
+      auto it = depth_of.find(p);
+      if (it != depth_of.end() && it->second <= d) continue;
+      depth_of[p] = d;
+      push({e.end, d, node.cost + e.path_length, idx, c});
     }
   }
+
+  if (!found.empty()) {
+    const auto best = std::min_element(found.begin(), found.end(), better);
+    out.status = Status::found;
+    out.commands = best->commands;
+    out.validation = best->v;
+    out.nominal_path_length_m = best->v.nominal_path_length_m;
+    out.nominal_time_s = best->v.nominal_time_s;
+    out.budget.clear();
+    out.detail = fmt::format("{} command{}, {}/{} validation runs reached the goal (lower bound {:.2f}{}); {} candidate{} "
+                             "after {} expansions",
+                             out.commands.size(), out.commands.size() == 1 ? "" : "s", best->v.successes, best->v.runs,
+                             best->v.lower, best->v.accepted ? ", accepted" : ", below planner.min_success",
+                             out.candidates, out.candidates == 1 ? "" : "s", out.expansions);
+    return out;
+  }
+  if (out.budget.empty() && violated) out.budget = "reach_bound";
+  if (!out.budget.empty()) {
+    out.status = Status::budget_exhausted;
+    out.detail = out.budget == "reach_bound"
+                     ? fmt::format("unknown: {}, so the search's bound is not a proof", violation)
+                     : fmt::format("unknown: the budget {} ran out after {} expansions and {} control steps; closest "
+                                   "approach {:.2f} m from the goal",
+                                   out.budget, out.expansions, out.sim_steps, out.best_distance_m);
+    return out;
+  }
   out.status = Status::no_plan;
-  out.detail = fmt::format("no sequence of at most {} commands from [{}] ends inside the goal ({} states expanded{}{})",
-                           max_commands, [&] {
-                             std::string s;
-                             for (size_t i = 0; i < set.size(); ++i) s += (i ? ", " : "") + set[i];
-                             return s;
-                           }(),
-                           out.expansions, out.stopped_by.empty() ? "" : "; " + out.stopped_by,
-                           last_failure.empty() ? "" : "; " + last_failure);
+  out.detail = fmt::format("proved: no sequence of at most {} commands from [{}] ends inside the goal ({} states "
+                           "expanded; closest approach {:.2f} m)",
+                           K, fmt::join(set, ", "), out.expansions, out.best_distance_m);
   return out;
 }
 
-Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set) const {
-  // Widen the set one primitive at a time (its prefixes, in the set's order),
-  // each search looking only for plans with fewer commands than the best so
-  // far. A larger set then never does worse than a smaller one within the same
-  // budget: its extra branching cannot crowd out the plan the smaller set finds.
-  Plan best;
-  std::uint64_t expansions = 0, steps = 0, hits = 0, misses = 0;
-  std::string stopped_by;  // the first search that ended early, and why
-  for (size_t n = 1; n <= set.size(); ++n) {
-    const std::vector<std::string> prefix(set.begin(), set.begin() + static_cast<std::ptrdiff_t>(n));
-    const bool have = best.status == Status::found;
-    const int limit = have ? static_cast<int>(best.commands.size()) - 1 : bounds_.max_commands;
-    if (limit < 1) break;
-    Plan p = search(start, goal, prefix, limit);
-    expansions += p.expansions;
-    steps += p.sim_steps;
-    hits += p.cache_hits;
-    misses += p.cache_misses;
-    if (stopped_by.empty() && !p.stopped_by.empty()) stopped_by = fmt::format("[{}]: {}", fmt::join(prefix, ", "), p.stopped_by);
-    if (p.status == Status::unreachable || p.status == Status::no_visible_landmark) return p;
-    if (p.status == Status::found || !have) best = std::move(p);
-  }
-  if (best.status != Status::found && set.size() > 1)
-    best.detail = fmt::format("no sequence of at most {} commands from [{}] ends inside the goal ({} states expanded{})",
-                              bounds_.max_commands, fmt::join(set, ", "), expansions,
-                              stopped_by.empty() ? "" : "; search " + stopped_by);
-  best.expansions = expansions;
-  best.sim_steps = steps;
-  best.cache_hits = hits;
-  best.cache_misses = misses;
-  return best;
+Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
+                   std::uint64_t pair_seed) const {
+  const auto key_set = sorted_set(set);
+  const std::string key = fmt::format("{}|{}|{}|{}", hex64(pair_seed), start.id, goal.id, fmt::join(key_set, ","));
+  Plan out;
+  memo_->plans.get_or_compute(key, out, [&] {
+    Plan own = search(start, goal, set, pair_seed);
+    if (own.status == Status::unreachable || own.status == Status::no_visible_landmark) return own;
+    // A superset considers the plan each named subset chooses (same pair, same
+    // validation seeds), so its choice is never less robust.
+    Candidate best;
+    bool have = own.status == Status::found;
+    if (have) best = {own.commands, own.validation, ""};
+    for (const auto& [name, prims] : sim_.catalog().sets) {
+      const auto sub = sorted_set(prims);
+      if (sub.size() >= key_set.size() || !std::includes(key_set.begin(), key_set.end(), sub.begin(), sub.end()))
+        continue;
+      const Plan p = plan(start, goal, prims, pair_seed);
+      if (p.status != Status::found) continue;
+      Candidate c{p.commands, p.validation, name};
+      if (!have || better(c, best)) best = c, have = true;
+    }
+    if (have && !best.from.empty()) {
+      own.status = Status::found;
+      own.commands = best.commands;
+      own.validation = best.v;
+      own.nominal_path_length_m = best.v.nominal_path_length_m;
+      own.nominal_time_s = best.v.nominal_time_s;
+      own.budget.clear();
+      own.chosen_from = best.from;
+      own.detail = fmt::format("{} command{} (the plan of subset {}), {}/{} validation runs reached the goal (lower "
+                               "bound {:.2f}{})",
+                               own.commands.size(), own.commands.size() == 1 ? "" : "s", best.from, best.v.successes,
+                               best.v.runs, best.v.lower, best.v.accepted ? ", accepted" : ", below planner.min_success");
+    }
+    return own;
+  });
+  return out;
 }
 
 geo::FreeSpace build_free_space(const world::Environment& env, double radius) {

@@ -1,21 +1,27 @@
 #pragma once
 // The operator model: a search from a start over (primitive, landmark)
-// commands, each simulated nominally (noise off) with the real simulator,
-// until the robot stops inside the goal. Candidates are the landmarks the
-// cameras could see from the current state (sight line, tracking range,
-// facing side) within reach of the head. Fewer commands first, then shorter
-// paths. States are deduplicated on a quantized pose, and edge simulations
-// are cached per environment and shared across start-goal pairs.
-#include <condition_variable>
+// commands, each simulated nominally (noise off) with the real simulator from
+// the actual end state of the previous command, until the robot stops inside
+// the goal. Candidates are the landmarks the cameras could see from the
+// current state (sight line, tracking range, facing side) within reach of the
+// head.
+//
+// The search is A* on the number of commands with an admissible bound
+// (docs/planner.md): the Euclidean distance to the goal disc over the farthest
+// one command can move the robot. It is complete within its bounds: it ends
+// with a plan, with a proof that no command sequence of at most max_commands
+// reaches the goal (no_plan), or, when a budget ran out first, with "unknown"
+// (budget_exhausted). Complete candidate plans are validated with noisy
+// rollouts and chosen for robustness; a set that contains a named catalog set
+// also considers the plan that set chooses, so a superset never chooses a less
+// robust plan.
 #include <cstdint>
-#include <functional>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "common/angles.hpp"
+#include "common/once_map.hpp"
 #include "geometry/free_space.hpp"
 #include "sim/episode.hpp"
 
@@ -25,34 +31,59 @@ enum class Status {
   found,                // a command sequence that ends inside the goal
   unreachable,          // no collision-free path exists for the robot's disc: not even tried
   no_visible_landmark,  // nothing to point at from the start
-  no_plan,              // reachable, but no sequence within the bounds
+  no_plan,              // proved: no sequence within the bounds (the search exhausted them all)
+  budget_exhausted,     // unknown: a budget ran out before a plan or a proof
 };
 const char* to_string(Status s);
 
 struct Bounds {
-  int max_commands = 6;         // longest plan
-  int max_expansions = 400;     // search states expanded per pair
-  int max_candidates = 40;      // commands tried per state (nearest landmarks first)
-  double quantum_xy = 0.25;     // m, pose quantization of the edge cache (where edge simulations start)
-  double quantum_heading = deg2rad(15);  // rad
-  double dedup_xy = 0.5;        // m: search states this close (and dedup_heading) count as one place
+  int max_commands = 6;            // longest plan
+  bool max_commands_auto = false;  // per pair: max(max_commands, from the reference length and tracking range)
+  std::uint64_t max_expansions = 6000;       // search states expanded per pair and set
+  std::uint64_t max_plan_steps = 3'000'000;  // control steps per pair and set: search edges (cached ones too) and rollouts
+  int max_candidates = 40;         // commands tried per state (nearest landmarks first)
+  double dedup_xy = 0.5;           // m: search states this close (and dedup_heading) count as one place
   double dedup_heading = deg2rad(30);  // rad
+  double dedup_time = 0.5;         // s: and this close in time, in environments with moving landmarks
+  double max_gap = 4.0;            // m: widest pair of landmarks offered to a two-landmark primitive (a doorway, not a hall)
+  // Validation of candidate plans (noisy rollouts from the true start).
+  bool validate_noise = true;      // false: one nominal rollout per candidate (the noise-free operator)
+  int validation_runs = 20;        // rollouts per candidate at most (sequential: stops once the decision is known)
+  double min_success = 0.8;        // accepted when the Wilson 95% lower bound of its success is at least this
+  int max_validated = 12;          // candidates validated per search before the best is chosen
+};
+
+// Validation of one candidate plan.
+struct Validation {
+  int runs = 0, successes = 0;
+  double lower = 0;                // Wilson 95% lower bound of successes / runs
+  bool accepted = false;           // lower >= min_success
+  std::uint64_t steps = 0;         // control steps of the rollouts
+  double nominal_path_length_m = 0, nominal_time_s = 0;
+  bool nominal_reached = false;    // the noise-free run from the true start reaches the goal
 };
 
 struct Plan {
   Status status = Status::no_plan;
   std::string detail;                  // why, in words
-  std::vector<sim::Command> commands;  // the plan when found
+  std::vector<sim::Command> commands;  // the chosen plan when found
   double reference_length_m = -1;      // geometric shortest path for the disc (-1: unreachable)
   double nominal_path_length_m = 0;    // the plan's path, noise off
   double nominal_time_s = 0;
+  int max_commands = 0;                // the command bound used (after max_commands: auto)
+  std::string budget;                  // budget_exhausted: max_expansions | max_plan_steps | reach_bound
+  double best_distance_m = -1;         // m, closest a searched state came to the goal disc (0: inside)
+  Validation validation;               // of the chosen plan
+  int candidates = 0;                  // candidate plans validated by this search
+  std::uint64_t rollouts = 0;          // validation rollouts run by this search
+  std::uint64_t rollout_steps = 0;     // their control steps
   std::uint64_t expansions = 0;
-  std::string stopped_by;              // no_plan: the bound that ended a search early ("": searched everything)
-  std::uint64_t sim_steps = 0;         // control steps simulated by this search (cache misses)
+  std::uint64_t sim_steps = 0;         // control steps of the edges this search used (cached or not) and its rollouts
   std::uint64_t cache_hits = 0, cache_misses = 0;
+  std::string chosen_from;             // "": this set's own search; else the subset whose plan was chosen
 };
 
-// Results of nominal command simulations from quantized states, shared by all
+// Results of nominal command simulations from exact states, shared by all
 // pairs of one (environment, robot, catalog) and safe to use from many threads.
 class EdgeCache {
  public:
@@ -62,40 +93,58 @@ class EdgeCache {
     double path_length, duration, min_clearance;
     std::uint64_t steps;
   };
-  // The edge for `key`: found, or computed once by compute() (outside the
-  // lock). A thread asking for an edge another thread is computing waits for
-  // it rather than simulating it again, so threads do no duplicate work.
+  // The edge for `key`, computed once by compute() (outside the lock).
   // Returns true when this call did not compute it.
-  bool get_or_compute(const std::string& key, Edge& out, const std::function<Edge()>& compute);
-  std::size_t size() const;
+  template <class F>
+  bool get_or_compute(const std::string& key, Edge& out, F&& compute) {
+    return map_.get_or_compute(key, out, std::forward<F>(compute));
+  }
+  std::size_t size() const { return map_.size(); }
 
  private:
-  struct Slot {
-    Edge edge{};
-    bool ready = false;  // false: a thread is computing it
-  };
-  mutable std::mutex mu_;
-  std::condition_variable done_;
-  std::unordered_map<std::string, Slot> map_;
+  OnceMap<std::string, Edge> map_;
+};
+
+// Plans per (pair, set) and validations per (pair, plan), shared by the tasks
+// of one (environment, sweep point): a superset's task reuses the subset's
+// plan, and one plan is validated once whichever set proposes it.
+class PlanMemo {
+ public:
+  OnceMap<std::string, Plan> plans;
+  OnceMap<std::string, Validation> validations;
 };
 
 class Planner {
  public:
-  // `sim` and `fs` (built for the robot's radius) must outlive the planner.
-  Planner(const sim::Simulator& sim, const geo::FreeSpace& fs, Bounds b, EdgeCache* cache = nullptr);
+  // `sim` and `fs` (built for the robot's radius) must outlive the planner;
+  // so must the caches when given.
+  Planner(const sim::Simulator& sim, const geo::FreeSpace& fs, Bounds b, EdgeCache* cache = nullptr,
+          PlanMemo* memo = nullptr);
 
-  Plan plan(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& primitive_set) const;
+  // `pair_seed` seeds the validation rollouts (with the plan's commands); it
+  // should identify the pair, not the set (experiment::pair_hash), so that a
+  // plan is judged the same whichever set proposes it.
+  Plan plan(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& primitive_set,
+            std::uint64_t pair_seed = 0) const;
   // Landmarks an operator could point at from a state (ids, nearest first).
   std::vector<std::string> visible_landmarks(const sim::RobotState& s) const;
+  // The farthest (m) one command of `set` can move the robot (the admissible bound's unit).
+  double reach(const std::vector<std::string>& set) const;
+  // The command bound for a pair whose disc-geodesic shortest path is `reference_length_m`.
+  int command_bound(double reference_length_m) const;
 
  private:
   Plan search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
-              int max_commands) const;
+              std::uint64_t pair_seed) const;
+  Validation validate(const world::Start& start, const world::Goal& goal, const std::vector<sim::Command>& cmds,
+                      std::uint64_t pair_seed) const;
 
   const sim::Simulator& sim_;
   const geo::FreeSpace& fs_;
   Bounds bounds_;
   EdgeCache* cache_;
+  PlanMemo* memo_;
+  std::unique_ptr<PlanMemo> own_memo_;  // when none is given: subsets and validations memoized per planner
 };
 
 // The reference free space of an environment for a disc of `radius` (m).

@@ -6,6 +6,7 @@
 // Adding a primitive: one file here defining a class derived from Primitive,
 // one line in registry.cpp, and an entry in catalog/primitives.yaml
 // (docs/primitives.md).
+#include <algorithm>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,6 +57,15 @@ class Primitive {
   virtual int landmark_count() const { return 1; }   // 2 for go_between
   virtual bool moves() const { return true; }        // false: only turns (useless toward a position goal)
   virtual std::vector<std::string> keys() const = 0;  // the Params it uses, as named in the catalog
+  // The farthest (m, straight line) the command can move the robot when its
+  // landmarks stand still and are within `tracking_range` (m) at its start:
+  // the planner's admissible bound divides by it, and checks it on every
+  // simulated command. The robot ends near its landmark (approach), or at
+  // most a clearance beside it and a short run-on past it (pass, go_between).
+  virtual double reach(const Params& p, double tracking_range) const {
+    return tracking_range + std::max({p.stop_distance, 2 * p.clearance, p.overshoot}) + kReachMargin;
+  }
+  static constexpr double kReachMargin = 1.5;  // m: run-on after a pass, estimation error of the stop range
   virtual Guidance guide(const Params& p, const Percept& in, Memory& mem) const = 0;
 };
 

@@ -50,6 +50,8 @@ std::vector<store::TracePoint> trace_points(const std::vector<sim::TraceRow>& ro
   return out;
 }
 
+int found_runs(const plan::Plan& p) { return p.status == plan::Status::found ? p.validation.runs : 0; }
+
 bool hook_matches(const std::string& hook, const experiment::Task& t, const world::Environment& env) {
   return !hook.empty() && (hook == t.id || hook == env.name);
 }
@@ -70,10 +72,12 @@ struct Executor::Group {
   std::unique_ptr<sim::Simulator> sim;
   geo::FreeSpace free_space;
   std::unique_ptr<plan::EdgeCache> cache;
+  std::unique_ptr<plan::PlanMemo> memo;  // plans per (pair, set), validations per (pair, plan)
   std::unique_ptr<plan::Planner> planner;
 
   void release() {
     planner.reset();
+    memo.reset();
     cache.reset();
     free_space = geo::FreeSpace();
     sim.reset();
@@ -111,7 +115,8 @@ Executor::Group& Executor::group(const experiment::Task& t) {
     g.sim = std::make_unique<sim::Simulator>(*g.world, g.profile, g.catalog);
     g.free_space = plan::build_free_space(env, g.profile.radius);
     g.cache = std::make_unique<plan::EdgeCache>();
-    g.planner = std::make_unique<plan::Planner>(*g.sim, g.free_space, spec_.planner, g.cache.get());
+    g.memo = std::make_unique<plan::PlanMemo>();
+    g.planner = std::make_unique<plan::Planner>(*g.sim, g.free_space, spec_.planner, g.cache.get(), g.memo.get());
     g.built = true;
   } catch (const std::exception& e) {
     g.release();
@@ -141,7 +146,7 @@ store::TaskRecord failed_record(const experiment::Spec& spec, const std::vector<
   for (int rep = 0; rep < spec.repetitions; ++rep) {
     store::EpisodeRow row;
     row.repetition = rep;
-    row.seed = experiment::repetition_seed(t.id, rep);
+    row.seed = experiment::repetition_seed(t.pair_id, rep);
     row.success = false;
     row.outcome = outcome;
     row.detail = message;
@@ -176,7 +181,7 @@ store::TaskRecord Executor::run(const experiment::Task& t) {
     rec.key = task_key(spec_, points_, t);
 
     const auto tp = Clock::now();
-    const plan::Plan plan = g.planner->plan(*start, *goal, *set);
+    const plan::Plan plan = g.planner->plan(*start, *goal, *set, t.pair_hash);
     auto& pi = rec.plan;
     pi.status = plan::to_string(plan.status);
     pi.detail = plan.detail;
@@ -189,6 +194,16 @@ store::TaskRecord Executor::run(const experiment::Task& t) {
     pi.sim_steps = plan.sim_steps;
     pi.cache_hits = plan.cache_hits;
     pi.cache_misses = plan.cache_misses;
+    pi.budget = plan.budget;
+    pi.best_distance_m = plan.best_distance_m;
+    pi.max_commands = plan.max_commands;
+    pi.candidates = plan.candidates;
+    pi.rollouts = plan.rollouts;
+    pi.rollout_steps = plan.rollout_steps;
+    pi.validation_runs = found_runs(plan);
+    pi.validation_successes = plan.status == plan::Status::found ? plan.validation.successes : 0;
+    pi.success_lb = plan.status == plan::Status::found ? plan.validation.lower : -1;
+    pi.accepted = plan.status == plan::Status::found && plan.validation.accepted;
     pi.plan_wall_s = seconds_since(tp);
 
     const bool found = plan.status == plan::Status::found;
@@ -196,7 +211,7 @@ store::TaskRecord Executor::run(const experiment::Task& t) {
     for (int rep = 0; rep < spec_.repetitions; ++rep) {
       store::EpisodeRow row;
       row.repetition = rep;
-      row.seed = experiment::repetition_seed(t.id, rep);
+      row.seed = experiment::repetition_seed(t.pair_id, rep);
       row.reference_length_m = plan.reference_length_m;
       if (!found) {
         row.success = false;

@@ -90,31 +90,40 @@ TEST(Budgets, TinyTimeBudgetEndsExecutionsAsTimeout) {
   EXPECT_GT(executed, 0);
 }
 
-TEST(Budgets, ExpansionBudgetOfOneFindsOnlyOneCommandPlansAndSaysWhy) {
-  const auto r = run_with("expansions", "planner:\n  max_expansions: 1\n");
-  ASSERT_EQ(r.run.exit_code, 0) << r.run.err;
-  const auto db = store::ResultStore::open_read_only(r.db);
+// A budget that runs out is "unknown" (budget_exhausted), never a proof
+// (no_plan): every no_plan of the tiny budget must still be no_plan with the
+// default budget, and the pairs it could not decide are said to be unknown.
+TEST(Budgets, ExpansionBudgetOfOneGivesUnknownNeverAFalseProof) {
+  const auto tiny = run_with("expansions", "planner:\n  max_expansions: 1\n");
+  ASSERT_EQ(tiny.run.exit_code, 0) << tiny.run.err;
+  const auto wide = run_with("expansions-wide", "");
+  ASSERT_EQ(wide.run.exit_code, 0) << wide.run.err;
+  std::map<std::string, std::string> wide_status;  // environment/start/goal/set -> plan status
+  const auto wdb = store::ResultStore::open_read_only(wide.db);
+  for (const auto& t : wdb.tasks({}))
+    wide_status[t.key.environment + "/" + t.key.start + "/" + t.key.goal + "/" + t.key.primitive_set] = t.plan.status;
+  const auto db = store::ResultStore::open_read_only(tiny.db);
   EXPECT_EQ(db.summary().done, kTasks);
-  int out_of_budget = 0;
+  int unknown = 0;
   for (const auto& t : db.tasks({.episodes = true})) {
-    if (t.plan.status == "found") {
-      EXPECT_EQ(t.plan.n_commands, 1) << t.plan.words;  // one expansion: the start's successors only
-      continue;
-    }
-    if (t.plan.status != "no_plan") continue;  // unreachable / no landmark: decided before searching
-    ++out_of_budget;
-    EXPECT_NE(t.plan.detail.find("expansion budget"), std::string::npos) << t.plan.detail;
-    EXPECT_LE(t.plan.expansions, 3u) << "one per widening of the primitive set";
+    const std::string key = t.key.environment + "/" + t.key.start + "/" + t.key.goal + "/" + t.key.primitive_set;
+    if (t.plan.status == "no_plan") EXPECT_EQ(wide_status[key], "no_plan") << key << ": a budget's end taken as proof";
+    if (t.plan.status != "budget_exhausted") continue;
+    ++unknown;
+    EXPECT_EQ(t.plan.budget, "max_expansions");
+    EXPECT_NE(t.plan.detail.find("max_expansions"), std::string::npos) << t.plan.detail;
+    EXPECT_LE(t.plan.expansions, 1u);
+    EXPECT_GE(t.plan.best_distance_m, 0);
     for (const auto& e : t.episodes) {
-      EXPECT_EQ(e.outcome, "no_plan");
+      EXPECT_EQ(e.outcome, "budget_exhausted");
       EXPECT_EQ(e.detail, t.plan.detail);
     }
   }
-  EXPECT_GT(out_of_budget, 0) << "every pair was planned within one expansion";
-  const auto rep = run_deixis({"report", r.db, "--out", r.dir + "/report"});
+  EXPECT_GT(unknown, 0) << "every pair was decided within one expansion";
+  const auto rep = run_deixis({"report", tiny.db, "--out", tiny.dir + "/report"});
   ASSERT_EQ(rep.exit_code, 0) << rep.err;
-  const auto html = read_file(r.dir + "/report/index.html");
-  EXPECT_NE(html.substr(html.find("<section id=\"failures\">")).find("expansion budget"), std::string::npos);
+  const auto html = read_file(tiny.dir + "/report/index.html");
+  EXPECT_NE(html.substr(html.find("<section id=\"failures\">")).find("max_expansions"), std::string::npos);
 }
 
 TEST(Budgets, PrimitiveTimeoutBoundsEveryCommandOfPlanningAndExecution) {

@@ -340,7 +340,7 @@ TEST_F(ExperimentTest, NaNAndOutOfRangeValues) {
                "between 1 and");
   expect_error("environments: [room_a]\nprimitive_sets: [paper]\nrepetitions: 2\ntraces: 3\n", 4, "$.traces",
                "cannot exceed repetitions");
-  expect_error(std::string(kBase) + "planner:\n  max_commands: 0\n", 7, "$.planner.max_commands", "between 1 and 20");
+  expect_error(std::string(kBase) + "planner:\n  max_commands: 0\n", 7, "$.planner.max_commands", "between 1 and 40");
 }
 
 TEST_F(ExperimentTest, EmptyOrRepeatedSweeps) {

@@ -21,13 +21,12 @@ struct Fixture {
   plan::EdgeCache cache;
 
   explicit Fixture(const std::string& file)
-      : env(load::load_environment(test::source_path("tests/data/plan/" + file))),
+      : env(load::load_environment(test::source_path(file.find('/') == std::string::npos ? "tests/data/plan/" + file : file))),
         world(env),
         sim(world, robot, catalog),
         fs(plan::build_free_space(env, robot.radius)) {}
-  plan::Plan plan(const std::string& start, const std::string& goal, const std::string& set) {
-    return plan::Planner(sim, fs, plan::Bounds{}, &cache).plan(*env.find_start(start), *env.find_goal(goal),
-                                                                 *catalog.find_set(set));
+  plan::Plan plan(const std::string& start, const std::string& goal, const std::string& set, plan::Bounds b = {}) {
+    return plan::Planner(sim, fs, b, &cache).plan(*env.find_start(start), *env.find_goal(goal), *catalog.find_set(set));
   }
 };
 
@@ -96,6 +95,131 @@ TEST(Planner, BoundsLimitTheSearch) {
                      .plan(*f.env.find_start("west"), *f.env.find_goal("north_end"), *f.catalog.find_set("full"));
   EXPECT_EQ(p.status, plan::Status::no_plan);
   EXPECT_NE(p.detail.find("at most 1 command"), std::string::npos) << p.detail;
+}
+
+// The staircase needs exactly three approaches: with a bound of two the
+// search proves there is no plan; with three it finds one.
+TEST(Planner, ChainOfKCommandsIsNoPlanAtKMinusOneAndFoundAtK) {
+  Fixture f("staircase.yaml");
+  for (bool noise : {false, true}) {
+    plan::Bounds b;
+    b.validate_noise = noise;
+    b.max_commands = 2;
+    const auto two = f.plan("foot", "top", "approach_only", b);
+    EXPECT_EQ(two.status, plan::Status::no_plan) << two.detail;
+    EXPECT_TRUE(two.budget.empty());
+    EXPECT_EQ(two.max_commands, 2);
+    EXPECT_GT(two.best_distance_m, 0);
+    b.max_commands = 3;
+    const auto three = f.plan("foot", "top", "approach_only", b);
+    ASSERT_EQ(three.status, plan::Status::found) << three.detail;
+    EXPECT_EQ(three.commands.size(), 3u) << plan::plan_in_words(three.commands, f.env);
+    EXPECT_EQ(three.best_distance_m, 0);
+    // The plan is what the search simulated: the noise-free run from the true start reaches the goal.
+    sim::Options nominal;
+    nominal.noise = false;
+    EXPECT_EQ(f.sim.run(sim::start_state(*f.env.find_start("foot")), three.commands, nominal, f.env.find_goal("top")).outcome,
+              sim::Outcome::reached);
+  }
+  // A larger set proves the same (passing a sign does not shorten the stairs).
+  plan::Bounds b;
+  b.max_commands = 2;
+  EXPECT_EQ(f.plan("foot", "top", "full", b).status, plan::Status::no_plan);
+}
+
+TEST(Planner, TinyBudgetIsUnknownNeverNoPlan) {
+  Fixture f("staircase.yaml");
+  plan::Bounds b;
+  b.max_expansions = 1;
+  const auto e = f.plan("foot", "top", "approach_only", b);
+  EXPECT_EQ(e.status, plan::Status::budget_exhausted) << e.detail;
+  EXPECT_EQ(e.budget, "max_expansions");
+  EXPECT_EQ(e.expansions, 1u);
+  EXPECT_GT(e.best_distance_m, 0);
+  EXPECT_LT(e.best_distance_m, 15);  // progress: the first sign is closer to the goal than the start
+  b = {};
+  b.max_plan_steps = 10;
+  const auto s = f.plan("foot", "top", "paper", b);
+  EXPECT_EQ(s.status, plan::Status::budget_exhausted) << s.detail;
+  EXPECT_EQ(s.budget, "max_plan_steps");
+  EXPECT_NE(s.detail.find("unknown"), std::string::npos) << s.detail;
+}
+
+TEST(Planner, AutoCommandBoundFollowsTheReferenceLength) {
+  Fixture f("staircase.yaml");
+  plan::Bounds b;
+  b.max_commands = 2;
+  b.max_commands_auto = true;
+  const plan::Planner p(f.sim, f.fs, b);
+  // Two commands per tracking range of the shortest path, two more, at least max_commands.
+  EXPECT_EQ(p.command_bound(0.0), 2);
+  EXPECT_EQ(p.command_bound(15.0), 4);
+  EXPECT_EQ(p.command_bound(84.0), 14);
+  EXPECT_EQ(p.command_bound(1e6), 24);
+  const auto found = f.plan("foot", "top", "approach_only", b);  // 15.2 m: bound 5
+  EXPECT_EQ(found.max_commands, 5);
+  EXPECT_EQ(found.status, plan::Status::found) << found.detail;
+}
+
+// Without noise the first plan found is taken: fewest commands.
+TEST(Planner, WithoutNoiseOneNominalRunJudgesAPlan) {
+  Fixture f("staircase.yaml");
+  plan::Bounds b;
+  b.validate_noise = false;
+  const auto p = f.plan("foot", "top", "approach_only", b);
+  ASSERT_EQ(p.status, plan::Status::found);
+  EXPECT_EQ(p.validation.runs, 1);
+  EXPECT_TRUE(p.validation.accepted);
+  EXPECT_EQ(p.rollouts, 0u);
+  EXPECT_EQ(p.candidates, 1);
+}
+
+// living_room armchair -> window: "pass right of the window latch" is one
+// command and reaches the goal without noise, but not reliably with it; the
+// validated plan is longer and accepted.
+TEST(Planner, RobustPlanIsChosenOverAFragileShorterOne) {
+  Fixture f("environments/living_room.yaml");
+  plan::Bounds off;
+  off.validate_noise = false;
+  const auto nominal = f.plan("armchair", "window", "paper", off);
+  ASSERT_EQ(nominal.status, plan::Status::found) << nominal.detail;
+  ASSERT_EQ(nominal.commands.size(), 1u) << plan::plan_in_words(nominal.commands, f.env);
+  const auto robust = f.plan("armchair", "window", "paper");
+  ASSERT_EQ(robust.status, plan::Status::found) << robust.detail;
+  EXPECT_TRUE(robust.validation.accepted) << robust.detail;
+  EXPECT_GE(robust.validation.lower, 0.8);
+  EXPECT_GT(robust.commands.size(), 1u);
+  EXPECT_GT(robust.candidates, 1);  // the fragile plan was tried and rejected first
+  // Judged on its own, the one-command plan is below the threshold.
+  plan::Bounds one;
+  one.max_commands = 1;
+  const auto fragile = f.plan("armchair", "window", "paper", one);
+  ASSERT_EQ(fragile.status, plan::Status::found);
+  EXPECT_EQ(fragile.commands, nominal.commands);
+  EXPECT_FALSE(fragile.validation.accepted);
+  EXPECT_LT(fragile.validation.lower, robust.validation.lower);
+}
+
+// On every pair, a superset chooses a plan validated at least as well as its
+// subset's (same pair, same validation seeds), and existence never shrinks.
+TEST(Planner, SupersetNeverChoosesALessRobustPlan) {
+  for (const char* file : {"environments/living_room.yaml", "barrier.yaml", "l_corridor.yaml"}) {
+    Fixture f(file);
+    for (const auto& s : f.env.starts)
+      for (const auto& g : f.env.goals) {
+        const auto only = f.plan(s.id, g.id, "approach_only");
+        const auto paper = f.plan(s.id, g.id, "paper");
+        const auto full = f.plan(s.id, g.id, "full");
+        if (only.status == plan::Status::found) {
+          ASSERT_EQ(paper.status, plan::Status::found) << file << " " << s.id << "->" << g.id;
+          EXPECT_GE(paper.validation.lower, only.validation.lower) << file << " " << s.id << "->" << g.id;
+        }
+        if (paper.status == plan::Status::found) {
+          ASSERT_EQ(full.status, plan::Status::found) << file << " " << s.id << "->" << g.id;
+          EXPECT_GE(full.validation.lower, paper.validation.lower) << file << " " << s.id << "->" << g.id;
+        }
+      }
+  }
 }
 
 TEST(Planner, PlanInWords) {

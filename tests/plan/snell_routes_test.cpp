@@ -21,8 +21,11 @@ class SnellRoutes : public ::testing::Test {
   sim::Simulator sim{world, robot, catalog};
   geo::FreeSpace fs = plan::build_free_space(env, robot.radius);
   plan::EdgeCache cache;
+  // Noise-free validation: the fewest commands (the paper's routes).
   plan::Plan plan(const std::string& goal) {
-    return plan::Planner(sim, fs, plan::Bounds{}, &cache)
+    plan::Bounds b;
+    b.validate_noise = false;
+    return plan::Planner(sim, fs, b, &cache)
         .plan(*env.find_start("elevators"), *env.find_goal(goal), *catalog.find_set("approach_only"));
   }
   void expect_catalog_landmarks(const plan::Plan& p) {

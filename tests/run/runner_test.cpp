@@ -4,6 +4,7 @@
 // as crashed after a bounded number of attempts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -133,6 +134,34 @@ class Recording : public run::TaskRunner {
   std::size_t stop_after_;
 };
 
+// Paired evaluation: two sets that choose the same plan for a pair get the
+// same noise, so their runs are identical; different plans still share seeds.
+TEST_F(RunnerTest, SetsThatChooseTheSamePlanGiveIdenticalRuns) {
+  auto db = open("paired.db");
+  run::Executor ex(spec_, points_);
+  run(db, ex, 2);
+  std::map<std::string, std::vector<store::TaskRecord>> by_pair;  // environment/start/goal -> one record per set
+  for (const auto& [id, r] : records(db)) by_pair[r.key.environment + "/" + r.key.start + "/" + r.key.goal].push_back(r);
+  int same_plan = 0;
+  for (const auto& [pair, recs] : by_pair) {
+    ASSERT_EQ(recs.size(), 2u) << pair;
+    const auto &a = recs[0], &b = recs[1];
+    ASSERT_EQ(a.episodes.size(), b.episodes.size());
+    for (size_t i = 0; i < a.episodes.size(); ++i) EXPECT_EQ(a.episodes[i].seed, b.episodes[i].seed) << pair;
+    if (a.plan.status != "found" || a.plan.commands != b.plan.commands) continue;
+    ++same_plan;
+    for (size_t i = 0; i < a.episodes.size(); ++i) {
+      const auto &x = a.episodes[i], &y = b.episodes[i];
+      EXPECT_EQ(x.outcome, y.outcome) << pair;
+      EXPECT_EQ(x.path_length_m, y.path_length_m) << pair;
+      EXPECT_EQ(x.steps, y.steps) << pair;
+      EXPECT_EQ(x.final_x, y.final_x) << pair;
+      EXPECT_EQ(x.final_y, y.final_y) << pair;
+    }
+  }
+  EXPECT_GT(same_plan, 0) << "no pair where both sets chose the same plan: nothing was compared";
+}
+
 TEST_F(RunnerTest, RunsEveryTaskAndRecordsWhatTheStoreNeeds) {
   auto db = open("a.db");
   run::Executor ex(spec_, points_);
@@ -148,7 +177,10 @@ TEST_F(RunnerTest, RunsEveryTaskAndRecordsWhatTheStoreNeeds) {
   for (const auto& [id, r] : recs) {
     EXPECT_EQ(r.status, store::TaskStatus::done);
     ASSERT_EQ(r.episodes.size(), 2u);
-    EXPECT_EQ(r.episodes[1].seed, experiment::repetition_seed(id, 1));
+    // Seeded by the pair, not the set: sets are compared on identical noise.
+    const auto task = std::find_if(tasks_.begin(), tasks_.end(), [&](const auto& t) { return t.id == id; });
+    ASSERT_NE(task, tasks_.end());
+    EXPECT_EQ(r.episodes[1].seed, experiment::repetition_seed(task->pair_id, 1));
     if (r.plan.status == "found") {
       ++found;
       EXPECT_GT(r.plan.n_commands, 0);
