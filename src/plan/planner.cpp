@@ -160,6 +160,8 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
     const sim::RobotState s0 = sim::start_state(start);
     sim::Options nominal;
     nominal.noise = false;
+    nominal.max_steps = bounds_.rollout_max_steps;
+    nominal.max_time = bounds_.rollout_max_time_s;
     const auto n = sim_.run(s0, cmds, nominal, &goal);
     v.steps += n.steps;
     v.nominal_reached = n.outcome == sim::Outcome::reached;
@@ -185,7 +187,7 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
       if (v.successes >= needed || v.successes + (N - k) < needed) break;
       StableHasher h;
       h.add(std::string_view("deixis.validate.v1")).add(pair_seed).add(commands_key(cmds)).add(static_cast<std::uint64_t>(k));
-      sim::Options opt;
+      sim::Options opt = nominal;
       opt.noise = true;
       opt.seed = h.digest();
       const auto r = sim_.run(s0, cmds, opt, &goal);

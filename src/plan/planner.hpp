@@ -51,6 +51,9 @@ struct Bounds {
   int validation_runs = 20;        // rollouts per candidate at most (sequential: stops once the decision is known)
   double min_success = 0.8;        // accepted when the Wilson 95% lower bound of its success is at least this
   int max_validated = 12;          // candidates validated per search before the best is chosen
+  // Budgets of each rollout: the evaluation's episode budget (experiment `episode`).
+  std::uint64_t rollout_max_steps = 200000;  // control periods
+  double rollout_max_time_s = 900.0;         // s of simulated time
 };
 
 // Validation of one candidate plan.

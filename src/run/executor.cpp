@@ -116,7 +116,10 @@ Executor::Group& Executor::group(const experiment::Task& t) {
     g.free_space = plan::build_free_space(env, g.profile.radius);
     g.cache = std::make_unique<plan::EdgeCache>();
     g.memo = std::make_unique<plan::PlanMemo>();
-    g.planner = std::make_unique<plan::Planner>(*g.sim, g.free_space, spec_.planner, g.cache.get(), g.memo.get());
+    plan::Bounds bounds = spec_.planner;
+    bounds.rollout_max_steps = spec_.episode.max_steps;  // rollouts are judged as the evaluation will be
+    bounds.rollout_max_time_s = spec_.episode.max_time_s;
+    g.planner = std::make_unique<plan::Planner>(*g.sim, g.free_space, bounds, g.cache.get(), g.memo.get());
     g.built = true;
   } catch (const std::exception& e) {
     g.release();
