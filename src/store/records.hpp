@@ -48,15 +48,6 @@ struct PlanInfo {
   int validation_successes = 0;    // of those, reached the goal
   double success_lb = -1;          // Wilson 95% lower bound of the chosen plan's validation; -1 without a plan
   bool accepted = false;           // the chosen plan's lower bound met planner.min_success
-}; "[]" when none
-  std::string words;           // the plan in words ("approach the TV screen, then ...")
-  int n_commands = 0;
-  double reference_length_m = -1;  // geometric shortest path for the robot disc; -1 if unreachable
-  double nominal_path_length_m = 0;
-  std::uint64_t expansions = 0;    // search nodes expanded
-  std::uint64_t sim_steps = 0;     // control steps simulated while planning
-  std::uint64_t cache_hits = 0, cache_misses = 0;
-  double plan_wall_s = 0;          // wall-clock seconds spent planning (not part of results identity)
 };
 
 // One noisy execution of the plan.
