@@ -52,6 +52,15 @@ std::optional<std::string> result_difference(const TaskRecord& a, const TaskReco
   if ((d = integer("plan command count", p.n_commands, q.n_commands))) return d;
   if ((d = dbl("plan reference length", p.reference_length_m, q.reference_length_m))) return d;
   if ((d = dbl("plan nominal path length", p.nominal_path_length_m, q.nominal_path_length_m))) return d;
+  // The trusted-catalog figures that are results (candidates, rollouts and
+  // their steps are costs, like expansions, and are not compared).
+  if ((d = str("plan budget", p.budget, q.budget))) return d;
+  if ((d = dbl("plan best distance", p.best_distance_m, q.best_distance_m))) return d;
+  if ((d = integer("plan max commands", p.max_commands, q.max_commands))) return d;
+  if ((d = integer("plan validation runs", p.validation_runs, q.validation_runs))) return d;
+  if ((d = integer("plan validation successes", p.validation_successes, q.validation_successes))) return d;
+  if ((d = dbl("plan success lower bound", p.success_lb, q.success_lb))) return d;
+  if ((d = integer("plan accepted", p.accepted, q.accepted))) return d;
   if (a.episodes.size() != b.episodes.size())
     return fmt::format("episode count: {} vs {}", a.episodes.size(), b.episodes.size());
   for (std::size_t i = 0; i < a.episodes.size(); ++i) {

@@ -19,9 +19,11 @@ class MergeConflict : public StoreError {
 
 // Why two records of the same task are not the same result, or nullopt when
 // they are. Compares the identity, status and error, the plan's outcome
-// (status, detail, commands, words, lengths) and every episode row bit for bit;
-// ignores wall-clock and scheduling-dependent fields (wall_s, plan_wall_s,
-// attempts, planner cache statistics, sim_steps, expansions) and traces.
+// (status, detail, commands, words, lengths, budget, best distance, command
+// bound, validation runs/successes, lower bound, accepted) and every episode
+// row bit for bit; ignores wall-clock and scheduling-dependent fields and
+// planning costs (wall_s, plan_wall_s, attempts, planner cache statistics,
+// sim_steps, expansions, candidates, rollouts, rollout_steps) and traces.
 std::optional<std::string> result_difference(const TaskRecord& a, const TaskRecord& b);
 
 struct MergeStats {

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -15,7 +16,10 @@ namespace deixis::store {
 namespace detail {
 
 inline constexpr std::int32_t kApplicationId = 0x44454958;  // "DEIX" in the file header
-inline constexpr int kSchemaVersion = 1;                    // PRAGMA user_version
+// PRAGMA user_version. 2: the trusted-catalog plan columns (plan_budget ...
+// plan_accepted). Older files are read (new columns as their defaults) but
+// never written; newer files are refused.
+inline constexpr int kSchemaVersion = 2;
 inline constexpr int kBusyTimeoutMs = 30000;
 inline constexpr const char* kTraceFormat = "f32le-v1";     // 8 float32 + 1 int32 per sample
 
@@ -66,6 +70,35 @@ void remove_db_files(const std::string& path);
 std::string temp_beside(const std::string& path, const char* what);
 bool link_into_place(const std::string& tmp, const std::string& path);
 
+// One column of the tasks (or episodes) table, declared once: the CREATE TABLE
+// text, the INSERT binds and the SELECT reads are all generated from these
+// lists (result_store.cpp), so they cannot drift apart.
+struct TaskColumn {
+  const char* name;
+  const char* decl;       // SQL type and constraints
+  int since;              // schema version that added the column
+  const char* old_value;  // SQL read in its place from a file of an older schema
+  void (*bind)(Stmt& s, int i, const TaskRecord& t, int attempts);
+  void (*read)(const Stmt& s, int c, TaskRecord& t);
+};
+struct EpisodeColumn {
+  const char* name;
+  const char* decl;
+  int since;
+  const char* old_value;
+  void (*bind)(Stmt& s, int i, const std::string& task_id, const EpisodeRow& e);
+  void (*read)(const Stmt& s, int c, EpisodeRow& e);  // throws std::invalid_argument on a bad value
+};
+std::span<const TaskColumn> task_columns();
+std::span<const EpisodeColumn> episode_columns();  // without task_id's read (the caller has it)
+// Generated SQL (stable addresses: the statement cache is keyed by them).
+const std::string& create_tasks_sql();
+const std::string& create_episodes_sql();
+const char* insert_task_sql();
+const char* insert_episode_sql();
+const char* select_tasks_sql(int schema, bool ordered);  // ordered: all tasks by identity; else WHERE task_id = ?1
+const char* select_episodes_sql(int schema);           // WHERE task_id = ?1 ORDER BY repetition
+
 std::string encode_trace(const std::vector<TracePoint>& samples);
 std::vector<TracePoint> decode_trace(const std::string& blob, const std::string& path);
 
@@ -75,6 +108,7 @@ struct ResultStore::Impl {
   sqlite3* db = nullptr;
   std::string path;
   bool read_only = false;
+  int schema = detail::kSchemaVersion;  // of the file (PRAGMA user_version)
   ExperimentMeta meta;
   std::int64_t run_id = 0;
 
@@ -86,7 +120,7 @@ struct ResultStore::Impl {
   bool in_transaction() const { return sqlite3_get_autocommit(db) == 0; }
 
   void insert_task(const TaskRecord& t, int attempts);  // inside a transaction
-  static TaskRecord read_task(const detail::Stmt& s);   // a row of kTaskColumns
+  static TaskRecord read_task(const detail::Stmt& s);   // a row of detail::task_columns()
   void load_episodes(TaskRecord& t);
   void load_traces(TaskRecord& t);
   void load_meta();

@@ -52,6 +52,17 @@ inline store::TaskRecord sample_task(const TaskSpec& s) {
   t.plan.cache_hits = 3;
   t.plan.cache_misses = 4;
   t.plan.plan_wall_s = 0.125;
+  // Distinct values, none a default, so a swapped or dropped column shows.
+  t.plan.budget = s.plan_status == "budget_exhausted" ? "max_expansions" : "";
+  t.plan.best_distance_m = s.plan_status == "found" ? 0.0 : 1.75;
+  t.plan.max_commands = 4;
+  t.plan.candidates = s.plan_status == "found" ? 5 : 0;
+  t.plan.rollouts = 41;
+  t.plan.rollout_steps = 9876;
+  t.plan.validation_runs = s.plan_status == "found" ? 20 : 0;
+  t.plan.validation_successes = s.plan_status == "found" ? 19 : 0;
+  t.plan.success_lb = s.plan_status == "found" ? 0.763 : -1;
+  t.plan.accepted = s.plan_status == "found";
   t.wall_s = 0.5;
   for (int r = 0; r < s.repetitions; ++r) {
     store::EpisodeRow e;
