@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "common/rng.hpp"
+
 namespace deixis::report {
 
 Interval wilson(std::int64_t k, std::int64_t n, double z) {
@@ -58,6 +60,37 @@ Interval paired_difference(std::int64_t lost, std::int64_t gained, std::int64_t 
   const double up = std::sqrt(std::max(0.0, (w2.hi - p2) * (w2.hi - p2) - 2 * phi * (w2.hi - p2) * (p1 - w1.lo) +
                                                 (p1 - w1.lo) * (p1 - w1.lo)));
   return {std::max(-1.0, diff - down), std::min(1.0, diff + up)};
+}
+
+Interval cluster_bootstrap(const std::vector<std::pair<std::int64_t, std::int64_t>>& clusters, int resamples,
+                           std::uint64_t seed) {
+  std::vector<std::pair<std::int64_t, std::int64_t>> c;
+  for (const auto& kn : clusters)
+    if (kn.second > 0) c.push_back(kn);
+  if (c.empty()) return {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  if (c.size() == 1) return wilson(c[0].first, c[0].second);
+  Rng rng(seed);
+  const auto n = static_cast<std::uint64_t>(c.size());
+  std::vector<double> rates;
+  rates.reserve(static_cast<std::size_t>(std::max(resamples, 1)));
+  for (int b = 0; b < std::max(resamples, 1); ++b) {
+    std::int64_t k = 0, m = 0;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      // An index in [0, n) from the high bits (no modulo bias worth the name).
+      const auto j = static_cast<std::size_t>((static_cast<unsigned __int128>(rng.next_u64()) * n) >> 64);
+      k += c[j].first;
+      m += c[j].second;
+    }
+    rates.push_back(static_cast<double>(k) / static_cast<double>(m));
+  }
+  std::sort(rates.begin(), rates.end());
+  auto at = [&rates](double q) {
+    const double pos = q * static_cast<double>(rates.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const auto hi = std::min(rates.size() - 1, lo + 1);
+    return rates[lo] + (rates[hi] - rates[lo]) * (pos - static_cast<double>(lo));
+  };
+  return {at(0.025), at(0.975)};
 }
 
 }  // namespace deixis::report

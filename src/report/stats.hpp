@@ -2,6 +2,8 @@
 // Small, exact statistics for the reports: Wilson score intervals for rates and
 // the exact McNemar test for paired outcomes (flips between two result sets).
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace deixis::report {
 
@@ -32,5 +34,14 @@ McNemar mcnemar_exact(std::int64_t lost, std::int64_t gained);
 // counts successes in BASE.
 Interval paired_difference(std::int64_t lost, std::int64_t gained, std::int64_t base_successes, std::int64_t n,
                            double z = 1.959963984540054);
+
+// 95% interval of a pooled rate sum(k_i) / sum(n_i) whose runs come in
+// clusters (the runs of one plan are not independent of each other): a
+// percentile bootstrap over clusters, `resamples` draws from a fixed seed, so
+// the same clusters always give the same interval. Clusters are (k_i, n_i);
+// those with n_i = 0 are left out. No cluster: NaN, NaN. One cluster: its
+// Wilson interval (there is no between-cluster spread to resample).
+Interval cluster_bootstrap(const std::vector<std::pair<std::int64_t, std::int64_t>>& clusters, int resamples = 2000,
+                           std::uint64_t seed = 0x6465697869730001ULL);
 
 }  // namespace deixis::report

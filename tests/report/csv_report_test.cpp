@@ -89,10 +89,28 @@ TEST(EpisodesCsv, EqualResultSetsGiveIdenticalBytesWhateverTheWriteOrder) {
   }
   const auto f1 = csv_files(s1), f2 = csv_files(s2);
   ASSERT_EQ(f1.size(), f2.size());
+  // tasks.csv's planning-cost columns report the machine and the schedule
+  // (plan_wall_s differs here); every other field must match byte for byte.
+  auto without_costs = [](const std::string& name, const std::string& text) {
+    if (name != "tasks.csv") return text;
+    auto rows = test::parse_csv(text);
+    std::string out;
+    std::vector<std::size_t> drop;
+    for (std::size_t i = 0; i < rows[0].size(); ++i)
+      for (const char* c : {"expansions", "sim_steps", "cache_hits", "cache_misses", "plan_wall_s"})
+        if (rows[0][i] == c) drop.push_back(i);
+    EXPECT_EQ(drop.size(), 5u);
+    for (auto& r : rows) {
+      for (auto it = drop.rbegin(); it != drop.rend(); ++it) r.erase(r.begin() + static_cast<long>(*it));
+      out += csv_row(r);
+    }
+    return out;
+  };
   for (std::size_t i = 0; i < f1.size(); ++i) {
     EXPECT_EQ(f1[i].first, f2[i].first);
-    EXPECT_EQ(f1[i].second, f2[i].second) << f1[i].first;
+    EXPECT_EQ(without_costs(f1[i].first, f1[i].second), without_costs(f2[i].first, f2[i].second)) << f1[i].first;
   }
+  EXPECT_NE(f1[1].second, f2[1].second) << "tasks.csv shows plan_wall_s";
   const auto rows = test::parse_csv(f1[0].second);
   ASSERT_EQ(rows.size(), 1 + tasks.size() * 3);
   EXPECT_EQ(rows[1][2], "a");  // environment a first
@@ -141,12 +159,19 @@ TEST(Coverage, ArithmeticOnAHandBuiltStore) {
   EXPECT_DOUBLE_EQ(p.mean_spl, 5 * 0.875 / 16);
 
   const std::string csv = coverage_csv(rows);
+  // The first 13 columns are the original contract; the measures follow
+  // (found, no_plan, budget_exhausted, unreachable, no_visible_landmark,
+  // failed, covered, existence, coverage low/high, found episodes/successes,
+  // plan success with its cluster interval; one found pair: its Wilson interval).
   EXPECT_EQ(csv,
             "experiment,environment,primitive_set,sweep_point,pairs,reachable_pairs,planned_pairs,successful_pairs,"
-            "episodes,successes,success_rate,coverage,mean_spl\n"
-            "unit,hall,paper,{},1,1,1,1,2,2,1,1,0.875\n"
-            "unit,room,approach_only,{},1,0,0,0,3,0,0,,0\n"
-            "unit,room,paper,{},6,5,3,1,16,5,0.3125,0.2,0.2734375\n");
+            "episodes,successes,success_rate,coverage,mean_spl,found_pairs,no_plan_pairs,budget_exhausted_pairs,"
+            "unreachable_pairs,no_visible_landmark_pairs,failed_pairs,covered_pairs,existence,coverage_low,"
+            "coverage_high,found_episodes,found_successes,plan_success_rate,plan_success_lo,plan_success_hi\n"
+            "unit,hall,paper,{},1,1,1,1,2,2,1,1,0.875,1,0,0,0,0,0,1,1,1,1,2,2,1," + num(wilson(2, 2).lo) + ",1\n"
+            "unit,room,approach_only,{},1,0,0,0,3,0,0,,0,0,0,0,1,0,0,0,,,,0,0,,,\n"
+            "unit,room,paper,{},6,5,3,1,16,5,0.3125,0.2,0.2734375,3,1,0,1,0,1,1,0.6,0.2,0.2,10,5,0.5," +
+                num(1.0 / 3) + "," + num(2.0 / 3) + "\n");
 
   // The error task shows in tasks.csv (it has no episode rows).
   const auto tasks = test::parse_csv(tasks_csv(pair_summaries(s)));
