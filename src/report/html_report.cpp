@@ -167,6 +167,13 @@ std::string pct_interval(const Interval& i) {
   return std::isfinite(i.lo) ? fmt::format("{:.0f}–{:.0f}%", 100 * i.lo, 100 * i.hi) : "";
 }
 
+// Coverage as "40%" or, while unknown pairs make it a range, "40–60%".
+std::string coverage_range(const CoverageRow& r) {
+  if (!std::isfinite(r.coverage_low)) return "–";
+  if (r.coverage_high == r.coverage_low) return pct(r.coverage_low);
+  return fmt::format("{:.0f}–{:.0f}%", 100 * r.coverage_low, 100 * r.coverage_high);
+}
+
 class Builder {
  public:
   Builder(const store::ResultStore& db, const HtmlReportOptions& opt) : db_(db), opt_(opt) {}
@@ -181,6 +188,11 @@ class Builder {
     h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src 'unsafe-inline' "
          "'unsafe-eval'; style-src 'unsafe-inline'; img-src data: blob:\">\n";
     h += fmt::format("<title>{} – deixis report</title>\n", html_escape(meta_.name));
+    // Counts script errors and console errors on <html data-console-errors> (the browser test reads it).
+    h += "<script>(function(){var d=document.documentElement;function bump(){d.setAttribute('data-console-errors',"
+         "String(+(d.getAttribute('data-console-errors')||0)+1));}window.addEventListener('error',bump);"
+         "window.addEventListener('unhandledrejection',bump);var e=console.error;console.error=function(){bump();"
+         "return e.apply(console,arguments);};})();</script>\n";
     h += "<style>\n";
     h += assets::report_css();
     h += "\n</style>\n</head>\n<body data-rendered=\"false\">\n";
@@ -189,6 +201,8 @@ class Builder {
     h += environments_html();
     h += catalog_html();
     h += failures_html();
+    h += costs_html();
+    h += paired_html();
     h += params_html();
     h += drilldown_html();
     h += fmt::format(
@@ -407,7 +421,8 @@ class Builder {
 
   std::string header_html() const {
     std::string h = "<header>\n<nav><a href=\"#summary\">Summary</a><a href=\"#environments\">Environments</a>"
-                    "<a href=\"#catalog\">Catalog question</a><a href=\"#failures\">Failures</a>";
+                    "<a href=\"#catalog\">Catalog question</a><a href=\"#failures\">Failures</a>"
+                    "<a href=\"#costs\">Planning cost</a><a href=\"#paired\">Set comparison</a>";
     if (swept()) h += "<a href=\"#params\">Parameter study</a>";
     h += "<a href=\"#drilldown\">Episode drill-down</a></nav>\n";
     const std::string description =
@@ -456,20 +471,28 @@ class Builder {
     if (traces_skipped_)
       h += fmt::format("<p class=\"note\">{} stored traces are not embedded (limit {}); the database has them.</p>\n",
                        traces_skipped_, opt_.max_traces);
-    h += "<p class=\"help\"><b>Success rate</b>: share of noisy executions that stopped inside the goal. "
-         "<b>Coverage</b>: share of reachable start-goal pairs whose plan succeeded in more than half of its "
-         "executions. Brackets are 95% Wilson intervals. <b>SPL</b>: success weighted by path length (1 = the "
-         "geometric shortest path).</p>\n";
+    h += "<p class=\"help\">Three measures per environment and primitive set. <b>Existence</b>: share of "
+         "reachable start-goal pairs for which the planner found a plan. <b>Coverage</b>: share of reachable pairs "
+         "whose plan succeeded in more than half of its executions; while some pairs are "
+         "<span class=\"cell-key budget\">unknown</span> (the planning budget ran out before a plan was found or "
+         "proved impossible) it is a range: low counts them as failures, high as successes. <b>Success</b>: the share "
+         "of executions of the found plans that reached the goal, with a 95% interval that resamples pairs (the runs "
+         "of one plan are one cluster, not independent trials). <b>Success rate</b> (all executions, failures of "
+         "pairs without a plan included) and coverage intervals are 95% Wilson. <b>SPL</b>: success weighted by path "
+         "length (1 = the geometric shortest path).</p>\n";
     h += "<div class=\"chart\" id=\"chart-summary\"></div>\n<p class=\"help\">Dots: the measured rate; lines: its 95% "
-         "interval. Narrow lines need many executions (success rate) or many pairs (coverage).</p>\n";
+         "interval (Wilson over pairs for existence and coverage, over executions for the success rate, a bootstrap "
+         "over pairs for the success of found plans); the pale band on coverage reaches its high end (unknown pairs "
+         "counted as successes). Narrow lines need many pairs.</p>\n";
     h += pivot_html();
     h += "<details><summary>All numbers (one row per environment, primitive set";
     if (swept()) h += " and sweep point";
     h += "; as coverage.csv)</summary>\n";
     h += "<table class=\"data\"><thead><tr><th>environment</th><th>primitive set</th>";
     if (swept()) h += "<th>sweep point</th>";
-    h += "<th>pairs</th><th>reachable</th><th>planned</th><th>covered</th><th>coverage</th><th>episodes</th>"
-         "<th>success rate</th><th>mean SPL</th></tr></thead>\n<tbody>\n";
+    h += "<th>pairs</th><th>reachable</th><th>found</th><th>no plan (proved)</th><th>budget exhausted (unknown)</th>"
+         "<th>unreachable</th><th>no visible landmark</th><th>covered</th><th>existence</th><th>coverage</th>"
+         "<th>success of found plans</th><th>episodes</th><th>success rate</th><th>mean SPL</th></tr></thead>\n<tbody>\n";
     std::map<std::string, int> point_of;
     for (std::size_t i = 0; i < points_.size(); ++i) point_of[points_[i].text] = static_cast<int>(i);
     auto rows = coverage_;
@@ -484,11 +507,14 @@ class Builder {
       if (swept()) h += fmt::format("<td>{}</td>", html_escape(points_[point_of[r.sweep_point]].label));
       h += fmt::format(
           "<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
-          "<td class=\"n\">{} <small>{}</small></td><td class=\"n\">{}</td><td class=\"n\">{} <small>{}</small></td>"
-          "<td class=\"n\">{}</td></tr>\n",
-          r.pairs, r.reachable_pairs, r.planned_pairs, r.successful_pairs, pct(r.coverage),
-          pct_interval(wilson(r.successful_pairs, r.reachable_pairs)), r.episodes, pct(r.success_rate),
-          pct_interval(wilson(r.successes, r.episodes)),
+          "<td class=\"n{}\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
+          "<td class=\"n existence\">{}</td><td class=\"n coverage\">{} <small>{}</small></td>"
+          "<td class=\"n plan-success\">{} <small>{}</small></td><td class=\"n\">{}</td>"
+          "<td class=\"n\">{} <small>{}</small></td><td class=\"n\">{}</td></tr>\n",
+          r.pairs, r.reachable_pairs, r.planned_pairs, r.no_plan_pairs, r.budget_exhausted_pairs ? " unknown" : "",
+          r.budget_exhausted_pairs, r.unreachable_pairs, r.no_visible_landmark_pairs, r.successful_pairs,
+          pct(r.existence), html_escape(coverage_range(r)), pct_interval(r.coverage_low_ci), pct(r.plan_success_rate),
+          pct_interval(r.plan_success_ci), r.episodes, pct(r.success_rate), pct_interval(wilson(r.successes, r.episodes)),
           std::isfinite(r.mean_spl) ? fmt::format("{:.2f}", r.mean_spl) : "–");
     }
     h += "</tbody></table>\n</details>\n</section>\n";
@@ -501,9 +527,10 @@ class Builder {
     std::map<std::string, int> point_of;
     for (std::size_t i = 0; i < points_.size(); ++i) point_of[points_[i].text] = static_cast<int>(i);
     for (const auto& r : coverage_) at[{r.environment, point_of[r.sweep_point], r.primitive_set}] = &r;
-    std::string h = "<h3>Coverage and success by environment and primitive set</h3>\n<p class=\"help\">Each cell: "
-                    "coverage in bold (the colour) with its 95% interval, below it the success rate of single "
-                    "executions.</p>\n<table class=\"data pivot\"><thead><tr><th>environment</th>";
+    std::string h = "<h3>Existence, coverage and success by environment and primitive set</h3>\n<p class=\"help\">"
+                    "Each cell: coverage in bold (the colour: its low end; a range while some pairs are unknown), "
+                    "then existence (a plan was found) and the success of the found plans with its cluster "
+                    "interval.</p>\n<table class=\"data pivot\"><thead><tr><th>environment</th>";
     if (swept()) h += "<th>sweep point</th>";
     for (const auto& s : sets_)
       h += fmt::format("<th><span class=\"swatch\" style=\"background:{}\"></span>{}</th>", set_colour(s), html_escape(s));
@@ -524,11 +551,13 @@ class Builder {
           const std::string style =
               std::isfinite(r.coverage) ? fmt::format(" style=\"background:{}\"", rate_colour(r.coverage)) : "";
           row += fmt::format(
-              "<td class=\"pv\"{} title=\"{} of {} reachable pairs covered; {} of {} executions reached the goal\">"
-              "<b>{}</b> <small>{}</small><br><span>success {}</span> <small>{}</small></td>",
-              style, r.successful_pairs, r.reachable_pairs, r.successes, r.episodes, pct(r.coverage),
-              pct_interval(wilson(r.successful_pairs, r.reachable_pairs)), pct(r.success_rate),
-              pct_interval(wilson(r.successes, r.episodes)));
+              "<td class=\"pv\"{} title=\"{} of {} reachable pairs covered ({} unknown: budget exhausted); plans "
+              "found for {}; {} of {} executions of found plans reached the goal\"><b class=\"coverage\">{}</b>"
+              "<br><span class=\"existence\">exists {}</span> · <span class=\"plan-success\">success {}</span> "
+              "<small>{}</small></td>",
+              style, r.successful_pairs, r.reachable_pairs, r.budget_exhausted_pairs, r.planned_pairs,
+              r.found_successes, r.found_episodes, html_escape(coverage_range(r)), pct(r.existence),
+              pct(r.plan_success_rate), pct_interval(r.plan_success_ci));
         }
         if (any) h += row + "</tr>\n";
       }
@@ -578,8 +607,13 @@ class Builder {
     if (t.p.planned())
       s += fmt::format("plan ({} command{}): {}\n", t.p.n_commands, t.p.n_commands == 1 ? "" : "s", t.p.words);
     else
-      s += fmt::format("no plan: {}{}\n", t.p.plan_status, t.p.plan_detail.empty() ? "" : " – " + t.p.plan_detail);
-    s += fmt::format("{} of {} executions reached the goal ({})", t.p.successes, t.p.repetitions, outcome_text(t));
+      s += fmt::format("{}: {}{}\n",
+                       t.p.budget_exhausted()           ? "unknown, budget exhausted"
+                       : t.p.plan_status == "no_plan" ? "proved: no plan within the bounds"
+                                                      : "no plan",
+                       t.p.plan_status, t.p.plan_detail.empty() ? "" : " – " + t.p.plan_detail);
+    s += fmt::format("{} of {} executions reached the goal{} ({})", t.p.successes, t.p.repetitions,
+                     t.p.repetitions ? fmt::format(", 95% {}", pct_interval(t.p.success_ci())) : "", outcome_text(t));
     if (!t.failure_detail.empty()) s += "\nfirst failure: " + t.failure_detail;
     return s;
   }
@@ -663,7 +697,9 @@ class Builder {
     h += "<p class=\"help\">Each matrix is one primitive set: rows are starts, columns goals; the colour is the share "
          "of executions that reached the goal (0% <span class=\"legend-scale\"></span> 100%), the text "
          "successes/executions; <span class=\"cell-key unreachable\">n/r</span> the goal is unreachable for the robot, "
-         "<span class=\"cell-key noplan\">no plan</span> the operator model found no command sequence. Hover a cell "
+         "<span class=\"cell-key noplan\">no plan</span> proved: no command sequence within the planner's bounds "
+         "reaches the goal, <span class=\"cell-key budget\">unknown</span> not known: the planning budget ran out "
+         "before a plan was found or proved impossible. Hover a cell "
          "for the plan in words; click it to draw the executed paths of that pair (every set, in the set's colour) "
          "on the map.</p>\n";
     h += "<p class=\"legend\">Map: <span class=\"lg boundary\"></span>walls <span class=\"lg obstacle\"></span>obstacles "
@@ -708,6 +744,9 @@ class Builder {
               } else if (t.p.task_status != "done") {
                 cls += " error";
                 text = t.p.task_status;
+              } else if (t.p.budget_exhausted()) {
+                cls += " budget";
+                text = "unknown";
               } else if (!t.p.planned()) {
                 cls += " noplan";
                 text = "no plan";
@@ -872,7 +911,8 @@ class Builder {
     h += "<p class=\"help\">Executions by outcome per environment and primitive set";
     if (swept()) h += ", over all sweep points";
     h += ". <code>unreachable</code>: no collision-free path exists for the robot; <code>no_plan</code> / "
-         "<code>no_visible_landmark</code>: the operator model found no command sequence; <code>collision</code>, "
+         "<code>no_visible_landmark</code>: the operator model has no command sequence (proved within the bounds); "
+         "<code>budget_exhausted</code>: unknown, the planning budget ran out first; <code>collision</code>, "
          "<code>target_lost</code>, <code>stuck</code>, <code>timeout</code>, <code>missed_goal</code>: the plan "
          "failed under noise.</p>\n<div class=\"chart\" id=\"chart-failures\"></div>\n";
     // Most frequent reasons in words.
@@ -896,6 +936,79 @@ class Builder {
       h += "</tbody></table>\n";
     }
     h += "</section>\n";
+    return h;
+  }
+
+  std::string costs_html() const {
+    std::string h = "<section id=\"costs\">\n<h2>Planning cost</h2>\n";
+    h += "<p class=\"help\">What planning one start-goal pair cost, by primitive set: nodes expanded by the search, "
+         "noisy validation rollouts of candidate plans, control steps simulated while planning (search and "
+         "validation), and planning wall time. Boxes: quartiles; whiskers: minimum and maximum over the pairs "
+         "(unreachable pairs and failed tasks left out; the axis is logarithmic above 1). Wall time depends on the "
+         "machine and its load.</p>\n<div class=\"chart\" id=\"chart-costs\"></div>\n</section>\n";
+    return h;
+  }
+
+  // Paired set comparison: every two sets on the same pairs and repetitions.
+  // With pair-seeded noise both sets run a pair's repetition on identical noise,
+  // so the episodes are paired and only the discordant ones carry information.
+  struct Paired {
+    std::string env, a, b;
+    std::int64_t n = 0, both = 0, a_only = 0, b_only = 0, neither = 0;
+    double p = 1;  // exact two-sided McNemar
+  };
+  std::vector<Paired> paired_rows() const {
+    std::vector<Paired> out;
+    const auto idx = task_index();
+    for (const auto& env : env_order_)
+      for (std::size_t i = 0; i < sets_.size(); ++i)
+        for (std::size_t j = i + 1; j < sets_.size(); ++j) {
+          Paired r{env, sets_[i], sets_[j]};
+          for (const auto& [key, ti] : idx) {
+            const auto& [e, sweep, start, goal, set] = key;
+            if (e != env || set != sets_[i]) continue;
+            auto other = idx.find({env, sweep, start, goal, sets_[j]});
+            if (other == idx.end()) continue;
+            std::map<int, bool> a;
+            for (const auto& ep : tasks_[ti].episodes) a[ep["rep"].get<int>()] = ep["success"].get<bool>();
+            for (const auto& ep : tasks_[other->second].episodes) {
+              auto it = a.find(ep["rep"].get<int>());
+              if (it == a.end()) continue;
+              const bool sa = it->second, sb = ep["success"].get<bool>();
+              ++r.n;
+              if (sa && sb) ++r.both;
+              else if (sa) ++r.a_only;
+              else if (sb) ++r.b_only;
+              else ++r.neither;
+            }
+          }
+          r.p = mcnemar_exact(r.a_only, r.b_only).p_two_sided;
+          out.push_back(r);
+        }
+    return out;
+  }
+
+  std::string paired_html() const {
+    std::string h = "<section id=\"paired\">\n<h2>Paired set comparison</h2>\n";
+    h += "<p class=\"help\">For each environment and each two primitive sets: the executions of the same start-goal "
+         "pair, sweep point and repetition under both sets (identical noise, so the sets are compared on the same "
+         "runs). Only the discordant executions – one set reached the goal, the other did not – tell the sets apart; "
+         "p is the exact two-sided McNemar test on them (binomial, 1/2). A pair without a plan counts as a failure "
+         "of its set.</p>\n";
+    const auto rows = paired_rows();
+    if (rows.empty()) return h + "<p>Fewer than two primitive sets: nothing to compare.</p>\n</section>\n";
+    h += "<table class=\"data paired\"><thead><tr><th>environment</th><th>set A</th><th>set B</th>"
+         "<th>paired executions</th><th>both reached</th><th>only A</th><th>only B</th><th>neither</th>"
+         "<th>McNemar p (exact, two-sided)</th></tr></thead><tbody>\n";
+    for (const auto& r : rows)
+      h += fmt::format(
+          "<tr><td>{}</td><td><span class=\"swatch\" style=\"background:{}\"></span>{}</td><td><span "
+          "class=\"swatch\" style=\"background:{}\"></span>{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
+          "<td class=\"n discordant\">{}</td><td class=\"n discordant\">{}</td><td class=\"n\">{}</td>"
+          "<td class=\"n mcnemar-p\">{}</td></tr>\n",
+          html_escape(r.env), set_colour(r.a), html_escape(r.a), set_colour(r.b), html_escape(r.b), r.n, r.both,
+          r.a_only, r.b_only, r.neither, r.a_only + r.b_only ? fmt::format("{:.3g}", r.p) : "–");
+    h += "</tbody></table>\n</section>\n";
     return h;
   }
 
@@ -978,7 +1091,17 @@ class Builder {
                      {"n", r.episodes}});
       cov.push_back({{"env", r.environment}, {"set", r.primitive_set}, {"sweep", k}, {"metric", "coverage"},
                      {"value", num_or_null(r.coverage)}, {"lo", num_or_null(cv.lo)}, {"hi", num_or_null(cv.hi)},
+                     {"n", r.reachable_pairs},
+                     // The range unknown pairs leave open (low = value), drawn as a band.
+                     {"high", r.coverage_high > r.coverage_low ? num_or_null(r.coverage_high) : json(nullptr)},
+                     {"unknown", r.budget_exhausted_pairs}});
+      const auto ex = wilson(r.planned_pairs, r.reachable_pairs);
+      cov.push_back({{"env", r.environment}, {"set", r.primitive_set}, {"sweep", k}, {"metric", "existence"},
+                     {"value", num_or_null(r.existence)}, {"lo", num_or_null(ex.lo)}, {"hi", num_or_null(ex.hi)},
                      {"n", r.reachable_pairs}});
+      cov.push_back({{"env", r.environment}, {"set", r.primitive_set}, {"sweep", k}, {"metric", "success of found plans"},
+                     {"value", num_or_null(r.plan_success_rate)}, {"lo", num_or_null(r.plan_success_ci.lo)},
+                     {"hi", num_or_null(r.plan_success_ci.hi)}, {"n", r.found_episodes}});
     }
     d["coverage"] = cov;
 
@@ -999,6 +1122,10 @@ class Builder {
                        {"plan_detail", t.p.plan_detail}, {"words", t.p.words}, {"commands", cmds},
                        {"reference_m", num_or_null(round_to(t.p.reference_length_m, 0.01))},
                        {"reps", t.p.repetitions}, {"successes", t.p.successes}, {"outcomes", outcomes},
+                       {"ci", json::array({num_or_null(round_to(t.p.success_ci().lo, 0.001)),
+                                           num_or_null(round_to(t.p.success_ci().hi, 0.001))})},
+                       {"budget", t.p.plan.budget}, {"validation_runs", t.p.plan.validation_runs},
+                       {"validation_successes", t.p.plan.validation_successes}, {"accepted", t.p.plan.accepted},
                        {"episodes", t.episodes}, {"traces", t.traces}});
     }
     d["tasks"] = tasks;
@@ -1069,6 +1196,21 @@ class Builder {
                     {"plans", n}, {"total", lm_total.at({env, id})}});
     }
     d["landmark_use"] = lj;
+
+    // Planning cost per task (pairs the planner searched).
+    json costs = json::array();
+    for (const auto& t : tasks_) {
+      if (!t.p.reachable() || t.p.task_status != "done") continue;
+      const auto& q = t.p.plan;
+      for (const auto& [metric, v] : {std::pair<const char*, double>{"expansions", double(q.expansions)},
+                                      {"rollouts", double(q.rollouts)},
+                                      {"simulated steps", double(q.sim_steps)},
+                                      {"planning wall time (s)", q.plan_wall_s}})
+        if (std::isfinite(v))
+          costs.push_back({{"env", t.p.key.environment}, {"set", t.p.key.primitive_set}, {"metric", metric},
+                           {"value", round_to(v, 0.0001)}});
+    }
+    d["costs"] = costs;
 
     d["params"] = params_json();
     d["robot_radius_m"] = robot_radius_;

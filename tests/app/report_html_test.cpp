@@ -7,6 +7,7 @@
 // installs it). DEIXIS_SKIP_BROWSER=1 skips the browser checks on purpose.
 #include <dlfcn.h>
 #include <fcntl.h>
+#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -36,6 +37,21 @@ std::size_t count(const std::string& hay, const std::string& needle) {
 std::string body_tag(const std::string& dom) {
   const auto a = dom.find("<body");
   return a == std::string::npos ? "" : dom.substr(a, dom.find('>', a) - a + 1);
+}
+
+// The page's <html ...> start tag (the console-error counter writes on it).
+std::string html_tag(const std::string& dom) {
+  const auto a = dom.find("<html");
+  return a == std::string::npos ? "" : dom.substr(a, dom.find('>', a) - a + 1);
+}
+
+// Where the chart `id` holds a drawn Vega SVG (npos if it holds none).
+std::size_t drawn_chart(const std::string& dom, const std::string& id) {
+  const auto a = dom.find("id=\"" + id + "\"");
+  if (a == std::string::npos) return a;
+  const auto marks = dom.find("class=\"marks\"", a);
+  const auto next = dom.find("<div class=\"chart\" id=", a + 1);  // the next chart's box
+  return marks != std::string::npos && (next == std::string::npos || marks < next) ? marks : std::string::npos;
 }
 
 std::string find_chromium() {
@@ -176,7 +192,13 @@ TEST(ReportHtml, SmokeSweepRendersInHeadlessChromium) {
   const auto dom = dump_dom(dir, page);
   EXPECT_NE(body_tag(dom).find("data-rendered=\"true\""), std::string::npos)
       << "the page did not finish drawing its charts: " << body_tag(dom);
-  EXPECT_GE(count(dom, "class=\"marks\""), 7u) << "Vega charts (SVG) missing";
+  // The page counts script and console errors on <html data-console-errors>.
+  EXPECT_EQ(html_tag(dom).find("data-console-errors"), std::string::npos) << html_tag(dom);
+  EXPECT_GE(count(dom, "class=\"marks\""), 8u) << "Vega charts (SVG) missing";
+  EXPECT_NE(drawn_chart(dom, "chart-costs"), std::string::npos) << "the planning-cost chart did not draw";
+  // The paired comparison of the two sets, per environment.
+  EXPECT_EQ(count(dom, "class=\"n mcnemar-p\""), 2u);
+  EXPECT_NE(dom.find("<span class=\"cell-key budget\">unknown</span>"), std::string::npos) << "legend entry";
   EXPECT_EQ(count(dom, "class=\"chart chart-error\""), 0u);
   EXPECT_GE(count(dom, "class=\"deixis-map\""), 3u) << "two maps and the drill-down's copy";
   EXPECT_NE(dom.find("class=\"trace t0 on\""), std::string::npos) << "the drill-down shows the first trace";
@@ -200,6 +222,45 @@ TEST(ReportHtml, SmokeSweepRendersInHeadlessChromium) {
   }
   EXPECT_GE(colours.size(), 200u) << "the screenshot looks blank";
   EXPECT_LT(background, n * 95 / 100) << "the screenshot is almost all background";
+}
+
+// A budget_exhausted pair (unknown) renders in its own style, distinct from
+// no_plan (proved), and coverage shows as a range; the page draws without errors.
+TEST(ReportHtml, UnknownPairsRenderApartFromProvedNone) {
+  const auto dir = temp_dir("report-unknown");
+  auto r = run_deixis({"run", source_path("experiments/smoke.yaml"), "--db", dir + "/s.db", "--threads", "2",
+                       "--progress", "none"},
+                      source_dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // One found pair becomes unknown, as the planner records it when a budget runs out.
+  const std::string sql =
+      "UPDATE tasks SET plan_status = 'budget_exhausted', plan_budget = 'max_expansions', plan_commands = '[]', "
+      "plan_n_commands = 0 WHERE task_id = (SELECT task_id FROM tasks WHERE environment = 'u_trap' AND "
+      "primitive_set = 'paper' ORDER BY task_id LIMIT 1); UPDATE episodes SET outcome = 'budget_exhausted', "
+      "success = 0 WHERE task_id IN (SELECT task_id FROM tasks WHERE plan_status = 'budget_exhausted');";
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((dir + "/s.db").c_str(), &db), SQLITE_OK);
+    char* err = nullptr;
+    EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+    sqlite3_free(err);
+    EXPECT_EQ(sqlite3_changes(db), 2) << "the pair's two episodes";
+    sqlite3_close(db);
+  }
+  r = run_deixis({"report", dir + "/s.db", "--out", dir + "/report"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto html = read_file(dir + "/report/index.html");
+  EXPECT_EQ(count(html, "class=\"cell budget\""), 1u);
+  EXPECT_NE(html.find("<b class=\"coverage\">50–100%</b>"), std::string::npos) << "u_trap x paper: 1 of 2 covered, 1 unknown";
+  const auto cov = read_file(dir + "/report/coverage.csv");
+  EXPECT_NE(cov.find("u_trap,paper,{},2,2,1,1,"), std::string::npos) << cov;
+  if (browser_skipped()) GTEST_SKIP() << "DEIXIS_SKIP_BROWSER=1";
+  ASSERT_FALSE(find_chromium().empty()) << "chromium is not installed: run scripts/install-deps --with browser";
+  const auto dom = dump_dom(dir, dir + "/report/index.html");
+  EXPECT_NE(body_tag(dom).find("data-rendered=\"true\""), std::string::npos) << body_tag(dom);
+  EXPECT_EQ(html_tag(dom).find("data-console-errors"), std::string::npos) << html_tag(dom);
+  EXPECT_EQ(count(dom, "class=\"cell budget\""), 1u);
+  EXPECT_GE(count(dom, "class=\"cell noplan\""), 1u) << "u_trap x approach_only has no plan (proved)";
 }
 
 TEST(ReportHtml, HostileLabelShowsAsText) {

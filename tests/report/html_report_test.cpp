@@ -61,9 +61,9 @@ TEST(HtmlReport, EscapesEveryNameAndLabel) {
   EXPECT_EQ(html.find("<b>x</b>"), std::string::npos);
   EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);  // the map's label, as text
   EXPECT_NE(html.find("Television &amp; &quot;remote&quot;"), std::string::npos);
-  // Exactly our five script elements end: the data block and four scripts (the
-  // embedded libraries cannot contain "</script").
-  EXPECT_EQ(count(html, "</script"), 5u);
+  // Exactly our six script elements end: the console-error counter, the data
+  // block and four scripts (the embedded libraries cannot contain "</script").
+  EXPECT_EQ(count(html, "</script"), 6u);
   EXPECT_EQ(count(html, "<script type=\"application/json\""), 1u);
   const auto data = data_block(html);
   bool found = false;
@@ -142,6 +142,63 @@ TEST(HtmlReport, MetaJsonDescribesTheResultSet) {
   EXPECT_EQ(m["config"]["seed"], 7);
   EXPECT_EQ(m["environments"][0]["name"], "script_label");
   EXPECT_EQ(m["summary"]["episodes"], 6);
+}
+
+// Unknown (budget exhausted) and proved-none (no_plan) pairs look different,
+// the summary shows the three measures, planning costs are charted and every
+// two sets are compared on paired executions.
+TEST(HtmlReport, UnknownPairsTheThreeMeasuresCostsAndThePairedComparison) {
+  const auto dir = temp_dir("html-report");
+  const std::string path = dir + "/m.db";
+  {
+    auto s = store::ResultStore::open(path, sample_meta());
+    s.put_environment("script_label", "00000000000000e1", read_file(source_path("tests/data/envs/good/script_label.yaml")));
+    std::vector<store::TaskRecord> t;
+    // paper: s1 found 3/3; s2 found 0/3; s3 budget exhausted. approach_only: s1 found 1/3; s2 no_plan; s3 no_plan.
+    auto add = [&](const std::string& set, const std::string& start, const std::string& status, int successes) {
+      auto r = sample_task({.environment = "script_label", .start = start, .goal = "g1", .set = set,
+                            .plan_status = status, .successes = successes});
+      for (auto& e : r.episodes)
+        if (status != "found") e.outcome = status;
+      r.plan.expansions = 100 + successes;
+      r.plan.rollouts = 7;
+      t.push_back(r);
+    };
+    add("paper", "s1", "found", 3);
+    add("paper", "s2", "found", 0);
+    add("paper", "s3", "budget_exhausted", 0);
+    add("approach_only", "s1", "found", 1);
+    add("approach_only", "s2", "no_plan", 0);
+    add("approach_only", "s3", "no_plan", 0);
+    s.write_tasks(t);
+  }
+  const auto db = store::ResultStore::open_read_only(path);
+  const std::string html = report::html_report(db);
+  // The cells: one unknown, two proved none, each with its own class; both in the legend.
+  EXPECT_EQ(count(html, "class=\"cell budget\""), 1u);
+  EXPECT_EQ(count(html, "class=\"cell noplan\""), 2u);
+  EXPECT_NE(html.find("<span class=\"cell-key budget\">unknown</span> not known"), std::string::npos);
+  EXPECT_NE(html.find("<span class=\"cell-key noplan\">no plan</span> proved"), std::string::npos);
+  // paper: coverage 1 of 3 reachable, 1 unknown: 33-67%; existence 2/3; found plans 3 of 6 executions.
+  EXPECT_NE(html.find("<b class=\"coverage\">33–67%</b>"), std::string::npos);
+  EXPECT_NE(html.find("<span class=\"existence\">exists 67%</span>"), std::string::npos);
+  EXPECT_NE(html.find("<span class=\"plan-success\">success 50%</span>"), std::string::npos);
+  // approach_only has no unknown pair: one number.
+  EXPECT_NE(html.find("<b class=\"coverage\">0%</b>"), std::string::npos);
+  // The costs chart and its data (3 reachable done tasks per set, 4 metrics each).
+  EXPECT_NE(html.find("id=\"chart-costs\""), std::string::npos);
+  const auto data = data_block(html);
+  EXPECT_EQ(data["costs"].size(), 6u * 4u);
+  // Paired comparison: approach_only vs paper over 3 pairs x 3 repetitions.
+  // Discordant: s1 reps 1, 2 (paper only); none the other way. p = 2 * (1/2)^2 = 0.5.
+  const auto a = html.find("<section id=\"paired\">");
+  ASSERT_NE(a, std::string::npos);
+  const std::string sec = html.substr(a, html.find("</section>", a) - a);
+  EXPECT_NE(sec.find("approach_only</td>"), std::string::npos);
+  EXPECT_NE(sec.find("<td class=\"n\">9</td><td class=\"n\">1</td><td class=\"n discordant\">0</td>"
+                     "<td class=\"n discordant\">2</td><td class=\"n\">6</td><td class=\"n mcnemar-p\">0.5</td>"),
+            std::string::npos)
+      << sec;
 }
 
 }  // namespace

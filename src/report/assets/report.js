@@ -11,9 +11,9 @@
   const SETS = { domain: DATA.sets, range: DATA.set_colours };
   const OUTCOMES = {
     domain: ['reached', 'missed_goal', 'collision', 'target_lost', 'stuck', 'timeout', 'no_visible_landmark', 'no_plan',
-      'unreachable', 'error', 'crashed'],
-    range: ['#54a24b', '#f2cf5b', '#e45756', '#b279a2', '#9d755d', '#ff9da6', '#c7c7c7', '#9e9e9e', '#dedede', '#222222',
-      '#555555'],
+      'budget_exhausted', 'unreachable', 'error', 'crashed'],
+    range: ['#54a24b', '#f2cf5b', '#e45756', '#b279a2', '#9d755d', '#ff9da6', '#c7c7c7', '#9e9e9e', '#e8b84a', '#dedede',
+      '#222222', '#555555'],
   };
   const CONFIG = { font: 'system-ui, "DejaVu Sans", sans-serif', view: { stroke: null }, axis: { labelFontSize: 11 } };
 
@@ -47,12 +47,14 @@
     const spec = {
       data: { values: values },
       transform: [],
-      facet: { column: { field: 'metric', type: 'nominal', sort: ['success rate', 'coverage'], title: null,
-        header: { labelFontSize: 13, labelFontWeight: 'bold' } } },
+      facet: { column: { field: 'metric', type: 'nominal', sort: ['existence', 'coverage', 'success of found plans', 'success rate'],
+        title: null, header: { labelFontSize: 13, labelFontWeight: 'bold' } } },
       spec: {
-        width: 340,
+        width: 230,
         height: Math.max(60, envCount * DATA.sets.length * 13 + 10),
         layer: [
+          { mark: { type: 'rule', strokeWidth: 7, opacity: 0.3 },
+            encoding: { x: { field: 'value', type: 'quantitative' }, x2: { field: 'high' } } },
           { mark: { type: 'rule', strokeWidth: 2 },
             encoding: { x: { field: 'lo', type: 'quantitative' }, x2: { field: 'hi' } } },
           { mark: { type: 'point', filled: true, size: 60 },
@@ -64,14 +66,15 @@
           color: { field: 'set', type: 'nominal', scale: SETS, title: 'primitive set', sort: DATA.sets },
           tooltip: [{ field: 'env' }, { field: 'set' }, { field: 'metric' }, { field: 'value', format: '.1%' },
             { field: 'lo', title: '95% low', format: '.1%' }, { field: 'hi', title: '95% high', format: '.1%' },
-            { field: 'n', title: 'out of' }],
+            { field: 'n', title: 'out of' }, { field: 'high', title: 'coverage high', format: '.1%' }],
         },
       },
       resolve: { scale: { x: 'shared' } },
     };
-    spec.spec.layer[0].encoding.x.scale = { domain: [0, 1] };
-    spec.spec.layer[0].encoding.x.axis = Object.assign({ title: '95% interval' }, pct);
-    spec.spec.layer[1].encoding.x.axis = Object.assign({ title: null }, pct);
+    spec.spec.layer[1].encoding.x.scale = { domain: [0, 1] };
+    spec.spec.layer[1].encoding.x.axis = Object.assign({ title: '95% interval' }, pct);
+    spec.spec.layer[0].encoding.x.axis = Object.assign({ title: null }, pct);
+    spec.spec.layer[2].encoding.x.axis = Object.assign({ title: null }, pct);
     if (DATA.swept) {
       spec.params = [{ name: 'point', value: 0, bind: { input: 'select', options: DATA.sweep_labels.map(function (_, i) { return i; }),
         labels: DATA.sweep_labels, name: 'sweep point ' } }];
@@ -170,6 +173,28 @@
     });
   }
 
+  // ---------- planning cost ----------
+  function costsChart() {
+    if (!DATA.costs.length) return;
+    const metrics = ['expansions', 'rollouts', 'simulated steps', 'planning wall time (s)'];
+    embed('chart-costs', {
+      data: { values: DATA.costs },
+      facet: { column: { field: 'metric', type: 'nominal', sort: metrics, title: null,
+        header: { labelFontSize: 12, labelFontWeight: 'bold' } } },
+      spec: {
+        width: 200,
+        height: 180,
+        mark: { type: 'boxplot', extent: 'min-max' },
+        encoding: {
+          x: { field: 'set', type: 'nominal', title: null, sort: DATA.sets, axis: { labelAngle: -30 } },
+          y: { field: 'value', type: 'quantitative', title: null, scale: { type: 'symlog' } },
+          color: { field: 'set', type: 'nominal', scale: SETS, sort: DATA.sets, title: 'primitive set' },
+        },
+      },
+      resolve: { scale: { y: 'independent' } },
+    });
+  }
+
   // ---------- parameter study ----------
   function paramCharts() {
     const box = document.getElementById('param-charts');
@@ -237,6 +262,9 @@
 
   function planText(t) {
     if (t.status !== 'done') return 'task ' + t.status + ': ' + t.error;
+    if (t.plan_status === 'budget_exhausted')
+      return 'unknown: the planning budget ran out' + (t.budget ? ' (' + t.budget + ')' : '') + (t.plan_detail ? ': ' + t.plan_detail : '');
+    if (t.plan_status === 'no_plan') return 'none within the bounds (proved)' + (t.plan_detail ? ': ' + t.plan_detail : '');
     if (t.plan_status !== 'found') return 'no plan (' + t.plan_status + ')' + (t.plan_detail ? ': ' + t.plan_detail : '');
     return t.words || t.commands.map(function (c) { return c.primitive + ' ' + c.labels.join(' + '); }).join(', then ');
   }
@@ -268,7 +296,9 @@
       row.style.borderLeftColor = DATA.set_colours[setRank(u.set)] || '#999';
       row.appendChild(el('b', {}, u.set));
       row.appendChild(document.createTextNode(': ' + u.successes + ' of ' + u.reps + ' executions reached the goal (' +
-        outcomesText(u) + ')' + (u.reference_m !== null && u.reference_m >= 0 ? '; shortest path ' + u.reference_m + ' m' : '')));
+        outcomesText(u) + ')' + (u.reps ? ', 95% ' + Math.round(100 * u.ci[0]) + '–' + Math.round(100 * u.ci[1]) + '%' : '') +
+        (u.validation_runs ? '; validation ' + u.validation_successes + '/' + u.validation_runs +
+          (u.accepted ? ' (accepted)' : ' (below the required success)') : '') + (u.reference_m !== null && u.reference_m >= 0 ? '; shortest path ' + u.reference_m + ' m' : '')));
       row.appendChild(el('br'));
       row.appendChild(document.createTextNode('plan: ' + planText(u)));
       const fail = u.plan_status === 'found' && u.episodes.find(function (e) { return !e.success; });
@@ -415,6 +445,7 @@
   primitivesChart();
   landmarksChart();
   failuresChart();
+  costsChart();
   paramCharts();
   if (DATA.traces.length) showTrace(0);
   Promise.all(pending).then(function () {
