@@ -72,13 +72,20 @@ void print_table(const store::ResultStore& db) {
   }
   std::string head = fmt::format("{:<{}}  {:<{}}  ", "environment", w_env, "primitive_set", w_set);
   if (swept) head += fmt::format("{:<{}}  ", "sweep_point", w_pt);
-  std::printf("%s%6s  %9s  %8s  %8s\n", head.c_str(), "pairs", "reachable", "success", "coverage");
+  // Existence, coverage (a range while budget_exhausted pairs are unknown) and
+  // the found plans' success; budget_exhausted is counted apart from no_plan.
+  std::printf("%s%6s  %9s  %5s  %7s  %6s  %11s  %9s  %8s  %8s  %13s\n", head.c_str(), "pairs", "reachable", "found",
+              "no_plan", "budget", "unreachable", "existence", "success", "plan_ok", "coverage");
   for (const auto& r : rows) {
     std::string line = fmt::format("{:<{}}  {:<{}}  ", r.environment, w_env, r.primitive_set, w_set);
     if (swept) line += fmt::format("{:<{}}  ", r.sweep_point, w_pt);
-    std::printf("%s%6d  %9d  %8s  %8s\n", line.c_str(), r.pairs, r.reachable_pairs, pct(r.success_rate).c_str(),
-                pct(r.coverage).c_str());
+    std::printf("%s%6d  %9d  %5d  %7d  %6d  %11d  %9s  %8s  %8s  %13s\n", line.c_str(), r.pairs, r.reachable_pairs,
+                r.planned_pairs, r.no_plan_pairs, r.budget_exhausted_pairs, r.unreachable_pairs,
+                pct(r.existence).c_str(), pct(r.success_rate).c_str(), pct(r.plan_success_rate).c_str(),
+                report::coverage_text(r).c_str());
   }
+  std::printf("(budget: pairs whose planning budget ran out, unknown; coverage low-high: unknown pairs as failures "
+              "- as successes; success: all executions; plan_ok: executions of found plans)\n");
 }
 
 int run_experiment(const RunArgs& a) {
