@@ -231,7 +231,11 @@ PairSummary summary_of(const std::vector<const ScenarioEpisode*>& eps) {
   return p;
 }
 
-bool covered(const PairSummary& p) { return p.reachable() && p.successful(); }
+bool covered(const PairSummary& p) { return p.covered(); }
+
+bool proved_or_unknown(const std::string& plan_status) {
+  return plan_status == "no_plan" || plan_status == "budget_exhausted";
+}
 
 std::string pct(double v) { return std::isfinite(v) ? fmt::format("{:.1f}%", 100 * v) : "-"; }
 std::string signed_pts(double v) { return std::isfinite(v) ? fmt::format("{:+.1f}", 100 * v) : "-"; }
@@ -345,7 +349,10 @@ CompareResult compare(const ResultSet& base, const ResultSet& current, const Com
       if (cb && !cc) ++a->pair_lost;
       if (!cb && cc) ++a->pair_gained;
     }
-    if (cb != cc) {
+    if (pb.plan_status != pc.plan_status && proved_or_unknown(pb.plan_status) && proved_or_unknown(pc.plan_status)) {
+      r.knowledge.push_back({env, start, goal, set, point, outcome_counts(eps.first), outcome_counts(eps.second),
+                             pb.commands, pc.commands, pb.plan_status, pc.plan_status, eps.second.front()->detail});
+    } else if (cb != cc) {
       FlippedPair f{env, start, goal, set, point, outcome_counts(eps.first), outcome_counts(eps.second),
                     pb.commands, pc.commands, pb.plan_status, pc.plan_status, ""};
       for (const auto* e : cb ? eps.second : eps.first)
@@ -368,6 +375,7 @@ CompareResult compare(const ResultSet& base, const ResultSet& current, const Com
     s.successes = row.successes;
     s.reachable_pairs = row.reachable_pairs;
     s.covered_pairs = row.successful_pairs;
+    s.budget_exhausted_pairs = row.budget_exhausted_pairs;
     s.success_rate = row.success_rate;
     s.coverage = row.coverage;
     s.success_ci = wilson(s.successes, s.episodes);
@@ -466,6 +474,19 @@ std::string compare_text(const CompareResult& r) {
   };
   list("pairs that flipped from success to failure", r.lost);
   list("pairs that flipped from failure to success", r.gained);
+  const auto& all = r.groups.back();
+  if (all.base.budget_exhausted_pairs || all.current.budget_exhausted_pairs)
+    o += fmt::format("\ncoverage counts budget_exhausted pairs (unknown: BASE {}, CURRENT {}) as not covered\n",
+                     all.base.budget_exhausted_pairs, all.current.budget_exhausted_pairs);
+  if (!r.knowledge.empty()) {
+    o += fmt::format("\nknowledge changed (no_plan = proved none <-> budget_exhausted = unknown; not a regression or "
+                     "an improvement) ({}):\n",
+                     r.knowledge.size());
+    for (const auto& f : r.knowledge)
+      o += fmt::format("  {}: {} -> {} [{}{}]: {} -> {}\n", f.environment, f.start, f.goal, f.primitive_set,
+                       f.sweep_point.empty() || f.sweep_point == "{}" ? "" : " " + f.sweep_point, f.base_plan_status,
+                       f.current_plan_status);
+  }
   o += r.regressed ? "\nverdict: REGRESSION\n" : "\nverdict: no regression\n";
   return o;
 }
@@ -531,6 +552,23 @@ std::string compare_html(const CompareResult& r) {
   };
   list("Pairs that flipped from success to failure", r.lost);
   list("Pairs that flipped from failure to success", r.gained);
+  h += fmt::format("<h2 id=\"knowledge\">Knowledge changed ({})</h2>\n<p>Pairs whose plan status went between "
+                   "<code>no_plan</code> (proved: no command sequence within the bounds) and "
+                   "<code>budget_exhausted</code> (unknown: a budget ran out first). Neither side covers them: this is "
+                   "a change of what is known, not of coverage, and counts as neither a regression nor an "
+                   "improvement.</p>\n",
+                   r.knowledge.size());
+  if (r.knowledge.empty()) {
+    h += "<p>None.</p>\n";
+  } else {
+    h += "<table><thead><tr><th>environment</th><th>start → goal</th><th>primitive set</th><th>sweep point</th>"
+         "<th>BASE plan status</th><th>CURRENT plan status</th><th>CURRENT detail</th></tr></thead><tbody>\n";
+    for (const auto& f : r.knowledge)
+      h += fmt::format("<tr><td>{}</td><td>{} → {}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                       e(f.environment), e(f.start), e(f.goal), e(f.primitive_set), e(f.sweep_point),
+                       e(f.base_plan_status), e(f.current_plan_status), e(f.failure_reason));
+    h += "</tbody></table>\n";
+  }
   h += fmt::format("<p><small>deixis {} ({})</small></p>\n</body></html>\n", e(deixis::version()), e(deixis::code_version()));
   return h;
 }

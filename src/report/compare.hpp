@@ -54,7 +54,8 @@ struct CompareOptions {
 struct Side {
   std::int64_t episodes = 0, successes = 0;
   std::int64_t reachable_pairs = 0, covered_pairs = 0;
-  double success_rate = 0, coverage = 0;  // NaN over nothing
+  std::int64_t budget_exhausted_pairs = 0;  // unknown pairs: counted as not covered in `coverage`
+  double success_rate = 0, coverage = 0;  // NaN over nothing; coverage = covered / reachable
   Interval success_ci, coverage_ci;       // 95% Wilson
 };
 
@@ -83,6 +84,10 @@ struct CompareResult {
   std::vector<GroupChange> groups;  // sorted; the overall row last
   std::vector<FlippedPair> lost;    // pairs that went from covered to not covered
   std::vector<FlippedPair> gained;  // and back
+  // Pairs whose plan status went between no_plan (proved: none) and
+  // budget_exhausted (unknown): what is known changed, not the coverage; never
+  // a regression or an improvement.
+  std::vector<FlippedPair> knowledge;
   std::optional<double> tolerance;
   double alpha = 0.05;
   bool regressed = false;

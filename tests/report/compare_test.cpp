@@ -115,6 +115,54 @@ TEST(Compare, MismatchedSetsWarnAndCompareOnlyCommonScenarios) {
   EXPECT_FALSE(r.regressed);
 }
 
+// no_plan (proved none) <-> budget_exhausted (unknown) is a change of what is
+// known, listed apart; a plan lost to the budget is a coverage loss.
+TEST(Compare, NoPlanVersusBudgetExhaustedIsKnowledgeNotARegression) {
+  auto base = result_set(8, 2, 2), cur = base;
+  auto set_status = [](ResultSet& rs, const std::string& start, const std::string& status) {
+    for (auto& e : rs.episodes)
+      if (e.start == start) {
+        e.plan_status = status;
+        e.success = status == "found" && e.success;
+        e.outcome = status == "found" ? e.outcome : status;
+        e.commands = status == "found" ? e.commands : "";
+      }
+  };
+  // s0..s5: no_plan in BASE, budget_exhausted in CURRENT (and s6 back the other way).
+  for (int p = 0; p < 6; ++p) {
+    set_status(base, "s" + std::to_string(p), "no_plan");
+    set_status(cur, "s" + std::to_string(p), "budget_exhausted");
+  }
+  set_status(base, "s6", "budget_exhausted");
+  set_status(cur, "s6", "no_plan");
+  const auto r = report::compare(base, cur);
+  EXPECT_FALSE(r.regressed) << r.groups.back().why;
+  ASSERT_EQ(r.knowledge.size(), 7u);
+  EXPECT_EQ(r.knowledge[0].base_plan_status, "no_plan");
+  EXPECT_EQ(r.knowledge[0].current_plan_status, "budget_exhausted");
+  EXPECT_EQ(r.knowledge[6].start, "s6");
+  EXPECT_EQ(r.knowledge[6].current_plan_status, "no_plan");
+  EXPECT_TRUE(r.lost.empty());
+  EXPECT_TRUE(r.gained.empty());
+  const auto& all = r.groups.back();
+  EXPECT_EQ(all.pairs.lost + all.pairs.gained, 0);
+  EXPECT_DOUBLE_EQ(all.base.coverage, all.current.coverage);  // covered / reachable on both sides
+  EXPECT_EQ(all.current.budget_exhausted_pairs, 6);
+  const auto text = report::compare_text(r);
+  EXPECT_NE(text.find("knowledge changed"), std::string::npos) << text;
+  EXPECT_NE(text.find("room: s0 -> g [paper]: no_plan -> budget_exhausted"), std::string::npos) << text;
+  const auto html = report::compare_html(r);
+  EXPECT_NE(html.find("<h2 id=\"knowledge\">Knowledge changed (7)</h2>"), std::string::npos);
+
+  // Found plans that became budget_exhausted are lost coverage, not knowledge.
+  auto worse = result_set(8, 2, 2);
+  for (int p = 0; p < 6; ++p) set_status(worse, "s" + std::to_string(p), "budget_exhausted");
+  const auto w = report::compare(result_set(8, 2, 2), worse);
+  EXPECT_TRUE(w.regressed);
+  EXPECT_TRUE(w.knowledge.empty());
+  EXPECT_EQ(w.lost.size(), 6u);
+}
+
 TEST(Compare, NothingInCommonIsAnError) {
   auto cur = result_set(2, 2, 2);
   for (auto& e : cur.episodes) e.environment = "elsewhere";
