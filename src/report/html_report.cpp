@@ -795,7 +795,9 @@ class Builder {
     // Needed-set matrices.
     const auto by_ends = pairs_by_ends();
     h += "<h3>Which set each pair needs</h3>\n<p class=\"help\">Each cell: the first set that covers the pair and the "
-         "primitives its plan uses; <span class=\"cell-key noplan\">none</span> no set covers it. Click to open the pair "
+         "primitives its plan uses; <span class=\"cell-key noplan\">none</span> no set covers it; <span "
+         "class=\"cell-key budget\">unknown</span> no set covers it and a set's planning budget ran out on it. Click "
+         "to open the pair "
          "in its environment.</p>\n";
     h += sweep_select("catalog-sweep");
     for (std::size_t k = 0; k < points_.size(); ++k) {
@@ -817,10 +819,11 @@ class Builder {
             }
             std::string title = fmt::format("{} → {}\n", s, g);
             int first = -1;
-            bool reachable = false;
+            bool reachable = false, unknown = false;
             for (int ti : it->second) {
               const auto& t = tasks_[ti];
               reachable = reachable || t.p.reachable();
+              unknown = unknown || t.p.budget_exhausted();
               title += fmt::format("{}: {} of {} reached{}\n", t.p.key.primitive_set, t.p.successes, t.p.repetitions,
                                    t.p.planned() ? " – " + t.p.words : " – " + t.p.plan_status);
               if (first < 0 && t.p.reachable() && t.p.successful()) first = ti;
@@ -834,8 +837,10 @@ class Builder {
                                set_colour(t.p.key.primitive_set), first, html_escape(title),
                                html_escape(t.p.key.primitive_set), html_escape(fmt::format("{}", fmt::join(prims, ", "))));
             } else {
-              h += fmt::format("<td class=\"cell {}\" title=\"{}\">{}</td>", reachable ? "uncovered" : "unreachable",
-                               html_escape(title), reachable ? "none" : "n/r");
+              // Not covered by any set; "unknown" when a set's budget ran out on it (it might have a plan).
+              h += fmt::format("<td class=\"cell {}\" title=\"{}\">{}</td>",
+                               !reachable ? "unreachable" : unknown ? "unknown" : "uncovered", html_escape(title),
+                               !reachable ? "n/r" : unknown ? "unknown" : "none");
             }
           }
           h += "</tr>\n";
@@ -1154,13 +1159,16 @@ class Builder {
     std::map<std::pair<std::string, std::string>, int> needed;
     for (const auto& [key, ids] : by_ends) {
       std::string first, any_reachable;
-      bool reachable = false;
+      bool reachable = false, unknown = false;
       for (int ti : ids) {
         const auto& t = tasks_[ti];
         reachable = reachable || t.p.reachable();
+        unknown = unknown || t.p.budget_exhausted();
         if (first.empty() && t.p.reachable() && t.p.successful()) first = t.p.key.primitive_set;
       }
-      ++needed[{std::get<0>(key), first.empty() ? (reachable ? "not covered" : "unreachable") : first}];
+      ++needed[{std::get<0>(key),
+                first.empty() ? (!reachable ? "unreachable" : unknown ? "unknown (budget exhausted)" : "not covered")
+                              : first}];
     }
     json nd = json::array();
     for (const auto& [k, n] : needed) nd.push_back({{"env", k.first}, {"first_set", k.second}, {"pairs", n}});

@@ -2,6 +2,7 @@
 // whatever the thread count, the sharding, or a kill and resume; errors,
 // crashes, signals and foreign databases end the way docs/experiments.md says.
 #include <signal.h>
+#include <sqlite3.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -129,6 +130,39 @@ TEST_F(RunCommand, BaselineHasEveryEpisodeAndASummary) {
   EXPECT_NE(run_out_->find("crisman1993_open_field"), std::string::npos) << *run_out_;
   EXPECT_NE(run_out_->find("coverage"), std::string::npos);
   EXPECT_NE(run_out_->find("results: " + *base_dir_ + "/base.db"), std::string::npos);
+}
+
+// The summary counts budget_exhausted (unknown) pairs apart from no_plan and
+// shows coverage as a range while any pair is unknown.
+TEST_F(RunCommand, SummaryShowsUnknownPairsApartAndCoverageAsARange) {
+  const std::string db = dir_ + "/unknown.db";
+  fs::copy_file(*base_dir_ + "/base.db", db);
+  {
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+    const char* sql =
+        "UPDATE tasks SET plan_status = 'budget_exhausted', plan_budget = 'max_expansions' WHERE task_id = (SELECT "
+        "task_id FROM tasks WHERE environment = 'u_trap' AND primitive_set = 'paper' ORDER BY task_id LIMIT 1); "
+        "UPDATE episodes SET outcome = 'budget_exhausted', success = 0 WHERE task_id IN (SELECT task_id FROM tasks "
+        "WHERE plan_status = 'budget_exhausted');";
+    EXPECT_EQ(sqlite3_exec(h, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(h);
+    sqlite3_close(h);
+  }
+  const auto r = deixis({"run", kSmoke, "--db", db, "--threads", "1", "--progress", "none"});  // all stored: prints only
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::string line;
+  for (const auto& l : lines(r.out))
+    if (l.rfind("u_trap ", 0) == 0 && l.find(" paper ") != std::string::npos) line = l;
+  ASSERT_FALSE(line.empty()) << r.out;
+  std::istringstream in(line);
+  std::vector<std::string> f;
+  for (std::string w; in >> w;) f.push_back(w);
+  // environment set pairs reachable found no_plan budget unreachable existence success plan_ok coverage
+  ASSERT_EQ(f.size(), 12u) << line;
+  EXPECT_EQ(f[4], "1") << line;  // found
+  EXPECT_EQ(f[5], "0") << line;  // no_plan: none proved
+  EXPECT_EQ(f[6], "1") << line;  // budget_exhausted: its own count
+  EXPECT_EQ(f[11], "50.0-100.0%") << line;
 }
 
 TEST_F(RunCommand, ThreadCountDoesNotChangeEpisodes) {

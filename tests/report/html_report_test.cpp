@@ -185,6 +185,8 @@ TEST(HtmlReport, UnknownPairsTheThreeMeasuresCostsAndThePairedComparison) {
   EXPECT_NE(html.find("<span class=\"plan-success\">success 50%</span>"), std::string::npos);
   // approach_only has no unknown pair: one number.
   EXPECT_NE(html.find("<b class=\"coverage\">0%</b>"), std::string::npos);
+  // Which set each pair needs: s3 is covered by neither set and unknown under paper.
+  EXPECT_EQ(count(html, "class=\"cell unknown\""), 1u);
   // The costs chart and its data (3 reachable done tasks per set, 4 metrics each).
   EXPECT_NE(html.find("id=\"chart-costs\""), std::string::npos);
   const auto data = data_block(html);

@@ -86,8 +86,8 @@
   // ---------- catalog question ----------
   function neededChart() {
     if (!DATA.needed.length) return;
-    const domain = DATA.sets.concat(['not covered', 'unreachable']);
-    const range = DATA.set_colours.concat(['#f3a59f', '#dedede']);
+    const domain = DATA.sets.concat(['not covered', 'unknown (budget exhausted)', 'unreachable']);
+    const range = DATA.set_colours.concat(['#f3a59f', '#f6d27a', '#dedede']);
     embed('chart-needed', {
       title: { text: 'Pairs by the first primitive set that covers them', anchor: 'start', fontSize: 13 },
       data: { values: DATA.needed },
