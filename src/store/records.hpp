@@ -37,7 +37,7 @@ struct PlanInfo {
   std::uint64_t sim_steps = 0;     // control steps simulated while planning (search and validation)
   std::uint64_t cache_hits = 0, cache_misses = 0;
   double plan_wall_s = 0;          // wall-clock seconds spent planning (not part of results identity)
-  // The trusted-catalog fields (schema 3).
+  // The trusted-catalog fields (store schema 2).
   std::string budget;              // budget_exhausted: the budget that ran out (max_expansions | max_plan_steps); else ""
   double best_distance_m = -1;     // m, closest any searched state came to the goal disc (0 inside); -1 not searched
   int max_commands = 0;            // the command bound this search used (after max_commands: auto)
