@@ -43,6 +43,26 @@ TEST(CompareApp, EqualSetsExitZero) {
   EXPECT_NE(html.find("No regression"), std::string::npos);
 }
 
+// The smoke sweep's no_plan pair (u_trap, approach_only) turned budget_exhausted:
+// the knowledge changed, the coverage did not: exit 0, its own section.
+TEST(CompareApp, NoPlanToBudgetExhaustedIsKnowledgeChangedNotARegression) {
+  const auto dir = temp_dir("compare-knowledge");
+  ASSERT_EQ(run_deixis({"report", smoke_db(), "--out", dir + "/base"}).exit_code, 0);
+  const auto episodes = read_file(dir + "/base/episodes.csv");
+  const auto unknown = replace_all(episodes, ",no_plan,", ",budget_exhausted,");
+  ASSERT_NE(unknown, episodes) << "smoke has a no_plan pair";
+  fs::create_directories(dir + "/current");
+  write_temp_file(dir + "/current", "episodes.csv", unknown);
+  fs::copy_file(dir + "/base/meta.json", dir + "/current/meta.json");
+  const auto r = run_deixis({"compare", dir + "/base", dir + "/current", "--tolerance", "0", "--html", dir + "/c.html"});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("knowledge changed"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("u_trap: west -> behind_u [approach_only]: no_plan -> budget_exhausted"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("flipped from success to failure"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("verdict: no regression"), std::string::npos) << r.out;
+  EXPECT_NE(read_file(dir + "/c.html").find("Knowledge changed (1)"), std::string::npos);
+}
+
 TEST(CompareApp, DegradedCatalogRegressesAndListsTheFlippedPairs) {
   // The same sweep with the "paper" set reduced to pass_left: without approach
   // the open field's pairs under "paper" fail.
