@@ -47,6 +47,7 @@ struct PairSummary {
 // Per experiment, environment, primitive set and sweep point. Three measures
 // (docs/reports.md): existence (a plan was found), coverage (the plan works,
 // a range while some pairs are unknown) and success (how well found plans work).
+// Counts are pairs (tasks) or executions (episodes); rates are fractions 0..1.
 struct CoverageRow {
   std::string experiment, environment, primitive_set, sweep_point;
   int pairs = 0;             // tasks
