@@ -158,10 +158,10 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
   memo_->validations.get_or_compute(key, out, [&] {
     Validation v;
     const sim::RobotState s0 = sim::start_state(start);
+    // The plan's own noise-free run (as the search saw it): no episode budget,
+    // so a plan that exists is found even if the evaluation's budget ends it.
     sim::Options nominal;
     nominal.noise = false;
-    nominal.max_steps = bounds_.rollout_max_steps;
-    nominal.max_time = bounds_.rollout_max_time_s;
     const auto n = sim_.run(s0, cmds, nominal, &goal);
     v.steps += n.steps;
     v.nominal_reached = n.outcome == sim::Outcome::reached;
@@ -187,7 +187,9 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
       if (v.successes >= needed || v.successes + (N - k) < needed) break;
       StableHasher h;
       h.add(std::string_view("deixis.validate.v1")).add(pair_seed).add(commands_key(cmds)).add(static_cast<std::uint64_t>(k));
-      sim::Options opt = nominal;
+      sim::Options opt;
+      opt.max_steps = bounds_.rollout_max_steps;
+      opt.max_time = bounds_.rollout_max_time_s;
       opt.noise = true;
       opt.seed = h.digest();
       const auto r = sim_.run(s0, cmds, opt, &goal);

@@ -4,6 +4,7 @@
 // and the committed baseline (the CI gate, scripts/regression).
 #include <cstdlib>
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -43,14 +44,27 @@ TEST(CompareApp, EqualSetsExitZero) {
   EXPECT_NE(html.find("No regression"), std::string::npos);
 }
 
-// The smoke sweep's no_plan pair (u_trap, approach_only) turned budget_exhausted:
-// the knowledge changed, the coverage did not: exit 0, its own section.
+// A no_plan pair (u_trap west -> behind_u, approach_only, made so in the
+// CSV: the smoke sweep plans every pair) turned budget_exhausted: the
+// knowledge changed, the coverage did not: exit 0, its own section.
 TEST(CompareApp, NoPlanToBudgetExhaustedIsKnowledgeChangedNotARegression) {
   const auto dir = temp_dir("compare-knowledge");
   ASSERT_EQ(run_deixis({"report", smoke_db(), "--out", dir + "/base"}).exit_code, 0);
-  const auto episodes = read_file(dir + "/base/episodes.csv");
-  const auto unknown = replace_all(episodes, ",no_plan,", ",budget_exhausted,");
-  ASSERT_NE(unknown, episodes) << "smoke has a no_plan pair";
+  std::string proved;  // base: the pair's rows as a proved no_plan
+  {
+    std::istringstream in(read_file(dir + "/base/episodes.csv"));
+    for (std::string line; std::getline(in, line);) {
+      if (line.find(",u_trap,") != std::string::npos && line.find(",west,behind_u,approach_only,") != std::string::npos) {
+        const auto p = line.find(",1,reached,,done,found,");
+        ASSERT_NE(p, std::string::npos) << line;
+        line.replace(p, std::string(",1,reached,,done,found,").size(), ",0,no_plan,,done,no_plan,");
+      }
+      proved += line + "\n";
+    }
+  }
+  write_temp_file(dir + "/base", "episodes.csv", proved);
+  const auto unknown = replace_all(proved, ",no_plan,", ",budget_exhausted,");
+  ASSERT_NE(unknown, proved) << "no no_plan pair to change";
   fs::create_directories(dir + "/current");
   write_temp_file(dir + "/current", "episodes.csv", unknown);
   fs::copy_file(dir + "/base/meta.json", dir + "/current/meta.json");

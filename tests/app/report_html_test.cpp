@@ -237,14 +237,19 @@ TEST(ReportHtml, UnknownPairsRenderApartFromProvedNone) {
       "UPDATE tasks SET plan_status = 'budget_exhausted', plan_budget = 'max_expansions', plan_commands = '[]', "
       "plan_n_commands = 0 WHERE task_id = (SELECT task_id FROM tasks WHERE environment = 'u_trap' AND "
       "primitive_set = 'paper' ORDER BY task_id LIMIT 1); UPDATE episodes SET outcome = 'budget_exhausted', "
-      "success = 0 WHERE task_id IN (SELECT task_id FROM tasks WHERE plan_status = 'budget_exhausted');";
+      "success = 0 WHERE task_id IN (SELECT task_id FROM tasks WHERE plan_status = 'budget_exhausted');"
+      // And one proved none, beside it (the smoke sweep plans every pair).
+      "UPDATE tasks SET plan_status = 'no_plan', plan_commands = '[]', plan_n_commands = 0 WHERE environment = "
+      "'u_trap' AND primitive_set = 'approach_only' AND start_id = 'west' AND goal_id = 'behind_u'; "
+      "UPDATE episodes SET outcome = 'no_plan', success = 0 WHERE task_id IN (SELECT task_id FROM tasks WHERE "
+      "plan_status = 'no_plan');";
   {
     sqlite3* db = nullptr;
     ASSERT_EQ(sqlite3_open((dir + "/s.db").c_str(), &db), SQLITE_OK);
     char* err = nullptr;
     EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
     sqlite3_free(err);
-    EXPECT_EQ(sqlite3_changes(db), 2) << "the pair's two episodes";
+    EXPECT_EQ(sqlite3_changes(db), 2) << "the no_plan pair's two episodes";
     sqlite3_close(db);
   }
   r = run_deixis({"report", dir + "/s.db", "--out", dir + "/report"});
