@@ -705,6 +705,12 @@ ResultStore ResultStore::open(const std::string& path, const ExperimentMeta& met
     link_into_place(tmp, path);  // false: another process created it first; open theirs
   }
   check_existing_file(path);
+  if (force && sniff(path) < detail::kSchemaVersion) {
+    // force over an older schema: its results are discarded, as for another
+    // definition, by a new file in its place (its columns differ).
+    remove_db_files(path);
+    return open(path, meta_in, false);
+  }
   refuse_older_for_writing(path, sniff(path));
   auto im = connect_checked(path, false, [](Impl& c) {
     quick_check(c);

@@ -222,6 +222,13 @@ TEST(StoreColumns, AnOlderSchemaIsReadWithDefaultsButNeverWritten) {
     EXPECT_NE(m.find("older deixis (schema 1"), std::string::npos) << m;
   }
   EXPECT_EQ(test::read_file(path), before);
+  {  // force (deixis run --force) discards its results, as for another definition: a new file in its place
+    const auto copy = dir + "/forced.db";
+    std::filesystem::copy_file(path, copy);
+    auto forced = ResultStore::open(copy, sample_meta(), true);
+    EXPECT_EQ(table_columns(copy, "tasks").size(), detail::task_columns().size());
+    EXPECT_FALSE(forced.task(t.task_id));
+  }
   const auto back = ResultStore::open_read_only(path, true).task(t.task_id);
   ASSERT_TRUE(back);
   EXPECT_EQ(back->plan.status, t.plan.status);
