@@ -291,26 +291,54 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     return e;
   };
 
+  // Lazy A*: the open list holds commands not yet simulated, each with an
+  // optimistic count of the commands its plan needs in all (f). A command is
+  // simulated only when it reaches the top; the state it ends in is then
+  // expanded at once, which costs no simulation (its commands are queued).
+  struct Pending {
+    int parent;       // node the command starts from
+    sim::Command cmd;
+  };
   std::vector<Node> nodes;
+  std::vector<Pending> pending;
   std::unordered_map<Place, int, PlaceHash> depth_of;  // place -> lowest depth it was reached at
-  // Open list: fewest commands in total first (depth + h), then deeper, then
-  // the shortest estimated path (driven + straight-line gap), then first made.
-  using Item = std::tuple<int, int, double, int>;
+  // (f, deeper first, optimistic gap, cost driven so far, first queued)
+  using Item = std::tuple<int, int, double, double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  auto push = [&](Node n) {
-    const int f = n.depth + h(n.state);
-    const double g = n.cost + gap(n.state);
-    nodes.push_back(std::move(n));
-    open.emplace(f, -nodes.back().depth, g, static_cast<int>(nodes.size()) - 1);
+  auto commands_to = [&](double gap_m) { return D > 0 ? static_cast<int>(std::ceil(gap_m / D - 1e-9)) : 0; };
+  // What a command could do at best: end within its end radius of its target
+  // (landmarks standing still), and never farther than D from where it starts.
+  auto optimistic_gap = [&](const Node& from, const sim::Command& c) {
+    double g = std::max(0.0, gap(from.state) - D);
+    if (!moving) {
+      const auto* e = sim_.catalog().find(c.primitive);
+      std::vector<const world::Landmark*> ls;
+      for (const auto& id : c.landmarks) ls.push_back(env.find_landmark(id));
+      const world::Vec2 t = sim_.target_point(ls, from.state.time);
+      const double to_goal = std::hypot(t.x() - goal.at.x(), t.y() - goal.at.y()) - goal.radius;
+      g = std::max(g, to_goal - e->impl->end_radius(e->params, sim_.profile().tracking_range));
+    }
+    return g;
+  };
+  auto expand = [&](int idx) {
+    ++out.expansions;
+    const int d = nodes[idx].depth + 1;
+    for (auto& c : candidates(nodes[idx].state)) {
+      const double g = optimistic_gap(nodes[idx], c);
+      const int f = d + commands_to(g);
+      if (f > K) continue;  // no plan through it within the bound
+      pending.push_back({idx, std::move(c)});
+      open.emplace(f, -d, g, nodes[idx].cost, static_cast<int>(pending.size()) - 1);
+    }
   };
   out.best_distance_m = gap(s0);
   nodes.reserve(1024);
-  push({s0, 0, 0.0, -1, {}});
+  nodes.push_back({s0, 0, 0.0, -1, {}});
   depth_of[place(s0)] = 0;
+  if (h(s0) <= K) expand(0);
 
   std::vector<Candidate> found;
-  bool done = false, violated = false;
-  std::string violation;
+  bool done = false;
   auto rebuild = [&](int idx, const sim::Command& last) {
     std::vector<sim::Command> cmds{last};
     for (int i = idx; nodes[i].parent >= 0; i = nodes[i].parent) cmds.push_back(nodes[i].via);
@@ -319,58 +347,65 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
   };
 
   while (!open.empty() && !done) {
-    const auto [f, negdepth, g, idx] = open.top();
-    (void)negdepth, (void)g;
+    const int pi = std::get<4>(open.top());
     open.pop();
-    if (f > K) break;  // every state left needs more than max_commands: the bounds are exhausted
-    const Node node = nodes[idx];
-    if (depth_of[place(node.state)] < node.depth) continue;  // reached again with fewer commands
-    if (out.expansions >= bounds_.max_expansions) {
-      out.budget = "max_expansions";
-      break;
-    }
     if (out.sim_steps >= bounds_.max_plan_steps) {
       out.budget = "max_plan_steps";
       break;
     }
-    ++out.expansions;
-    for (const auto& c : candidates(node.state)) {
-      const auto e = edge(node.state, c);
-      if (e.outcome != sim::Outcome::reached) continue;
-      const double moved = std::hypot(e.end.x - node.state.x, e.end.y - node.state.y);
-      if (moved > D + 1e-9 && !violated) {
-        violated = true;
-        violation = fmt::format("{} moved the robot {:.2f} m, farther than the bound {:.2f} m", sim::to_string(c), moved, D);
+    const int idx = pending[pi].parent;
+    const sim::Command c = pending[pi].cmd;
+    const Node from = nodes[idx];  // a copy: expand() may grow `nodes`
+    const auto e = edge(from.state, c);
+    if (e.outcome != sim::Outcome::reached) continue;
+    {  // The model's bounds (Primitive::reach, end_radius): a command beyond them is not counted.
+      const auto* pe = sim_.catalog().find(c.primitive);
+      std::vector<const world::Landmark*> ls;
+      for (const auto& id : c.landmarks) ls.push_back(env.find_landmark(id));
+      const world::Vec2 t = sim_.target_point(ls, e.end.time);
+      const double moved = std::hypot(e.end.x - from.state.x, e.end.y - from.state.y);
+      const double off = std::hypot(e.end.x - t.x(), e.end.y - t.y());
+      const double R = pe->impl->end_radius(pe->params, sim_.profile().tracking_range);
+      if (moved > D + 1e-9 || (!moving && off > R + 1e-9)) {
+        if (out.excluded++ == 0)
+          out.excluded_example = fmt::format("{} ended {:.2f} m from its target after moving {:.2f} m (bounds {:.2f} m, {:.2f} m)",
+                                             sim::to_string(c), off, moved, R, D);
+        continue;
       }
-      out.best_distance_m = std::min(out.best_distance_m, gap(e.end));
-      const int d = node.depth + 1;
-      if (in_goal(e.end)) {
-        // A complete candidate: judged from the true start under noise.
-        Candidate cand{rebuild(idx, c), {}, ""};
-        cand.v = validate(start, goal, cand.commands, pair_seed);
-        ++out.candidates;
-        out.rollouts += static_cast<std::uint64_t>(bounds_.validate_noise ? cand.v.runs : 0);
-        out.rollout_steps += cand.v.steps;
-        out.sim_steps += cand.v.steps;
-        if (cand.v.nominal_reached) {
-          found.push_back(std::move(cand));
-          // Candidates come in order of length, so none later can beat an
-          // accepted plan that no run failed: stop there.
-          const auto& v = found.back().v;
-          // (The sequential test stops an accepted run at the successes it
-          // needs, so no failure means the highest lower bound there is.)
-          if (v.accepted && v.successes == v.runs) done = true;
-        }
-        if (out.candidates >= bounds_.max_validated) done = true;
-        if (done) break;
-      }
-      if (d + h(e.end) > K) continue;  // cannot reach the goal within the bound from there
-      const Place p = place(e.end);
-      auto it = depth_of.find(p);
-      if (it != depth_of.end() && it->second <= d) continue;
-      depth_of[p] = d;
-      push({e.end, d, node.cost + e.path_length, idx, c});
     }
+    out.best_distance_m = std::min(out.best_distance_m, gap(e.end));
+    const int d = from.depth + 1;
+    if (in_goal(e.end)) {
+      // A complete candidate: judged from the true start under noise.
+      Candidate cand{rebuild(idx, c), {}, ""};
+      cand.v = validate(start, goal, cand.commands, pair_seed);
+      ++out.candidates;
+      out.rollouts += static_cast<std::uint64_t>(bounds_.validate_noise ? cand.v.runs : 0);
+      out.rollout_steps += cand.v.steps;
+      out.sim_steps += cand.v.steps;
+      if (cand.v.nominal_reached) {
+        found.push_back(std::move(cand));
+        // Candidates come in order of length, so none later can beat an
+        // accepted plan that no run failed: stop there. (The sequential test
+        // stops an accepted run at the successes it needs, so no failure
+        // means the highest lower bound there is.)
+        const auto& v = found.back().v;
+        if (v.accepted && v.successes == v.runs) done = true;
+      }
+      if (out.candidates >= bounds_.max_validated) done = true;
+      if (done) break;
+    }
+    if (d + h(e.end) > K) continue;  // cannot reach the goal within the bound from there
+    const Place p = place(e.end);
+    auto it = depth_of.find(p);
+    if (it != depth_of.end() && it->second <= d) continue;
+    if (out.expansions >= bounds_.max_expansions) {
+      out.budget = "max_expansions";
+      break;
+    }
+    depth_of[p] = d;
+    nodes.push_back({e.end, d, from.cost + e.path_length, idx, c});
+    expand(static_cast<int>(nodes.size()) - 1);
   }
 
   if (!found.empty()) {
@@ -388,20 +423,20 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
                              out.candidates, out.candidates == 1 ? "" : "s", out.expansions);
     return out;
   }
-  if (out.budget.empty() && violated) out.budget = "reach_bound";
   if (!out.budget.empty()) {
     out.status = Status::budget_exhausted;
-    out.detail = out.budget == "reach_bound"
-                     ? fmt::format("unknown: {}, so the search's bound is not a proof", violation)
-                     : fmt::format("unknown: the budget {} ran out after {} expansions and {} control steps; closest "
-                                   "approach {:.2f} m from the goal",
-                                   out.budget, out.expansions, out.sim_steps, out.best_distance_m);
+    out.detail = fmt::format("unknown: the budget {} ran out after {} expansions and {} control steps; closest "
+                             "approach {:.2f} m from the goal",
+                             out.budget, out.expansions, out.sim_steps, out.best_distance_m);
     return out;
   }
   out.status = Status::no_plan;
   out.detail = fmt::format("proved: no sequence of at most {} commands from [{}] ends inside the goal ({} states "
-                           "expanded; closest approach {:.2f} m)",
-                           K, fmt::join(set, ", "), out.expansions, out.best_distance_m);
+                           "expanded; closest approach {:.2f} m{})",
+                           K, fmt::join(set, ", "), out.expansions, out.best_distance_m,
+                           out.excluded ? fmt::format("; {} commands beyond the model's bounds not counted, e.g. {}",
+                                                      out.excluded, out.excluded_example)
+                                        : "");
   return out;
 }
 

@@ -10,6 +10,8 @@ class Approach final : public Primitive {
   std::string_view description() const override;
   std::vector<std::string> keys() const override;
   Guidance guide(const Params& p, const Percept& in, Memory& mem) const override;
+  // It stops at its stop distance from the landmark (the range estimate's error and braking within the margin).
+  double end_radius(const Params& p, double) const override { return p.stop_distance + kReachMargin; }
 };
 
 class Pass final : public Primitive {

@@ -57,12 +57,17 @@ class Primitive {
   virtual int landmark_count() const { return 1; }   // 2 for go_between
   virtual bool moves() const { return true; }        // false: only turns (useless toward a position goal)
   virtual std::vector<std::string> keys() const = 0;  // the Params it uses, as named in the catalog
-  // The farthest (m, straight line) the command can move the robot when its
-  // landmarks stand still and are within `tracking_range` (m) at its start:
-  // the planner's admissible bound divides by it, and checks it on every
-  // simulated command. The robot ends near its landmark (approach), or at
-  // most a clearance beside it and a short run-on past it (pass, go_between).
-  virtual double reach(const Params& p, double tracking_range) const {
+  // The planner's model of a command (docs/planner.md): a command that ends
+  // farther than end_radius (m) from its target point (the landmark, or the
+  // midpoint of two), or that moves the robot farther than reach (m, straight
+  // line), is not counted as done. Its lower bounds rest on both, so its
+  // proofs hold. By default the target need only have been in sight near
+  // the end (pass, go_between: a run-on past it).
+  virtual double end_radius(const Params& p, double tracking_range) const {
+    return tracking_range + std::max(p.clearance, p.overshoot) + kReachMargin;
+  }
+  // Start and end within a tracking range and a few metres of the target.
+  double reach(const Params& p, double tracking_range) const {
     return tracking_range + std::max({p.stop_distance, 2 * p.clearance, p.overshoot}) + kReachMargin;
   }
   static constexpr double kReachMargin = 1.5;  // m: run-on after a pass, estimation error of the stop range
