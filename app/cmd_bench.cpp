@@ -21,6 +21,7 @@ void add_bench(CLI::App& app, int& exit_code) {
   cmd->add_option("--min-seconds", opt->min_seconds, "Least duration of one timed run")->capture_default_str();
   cmd->add_option("--catalog", opt->catalog_dir, "Catalog folder")->capture_default_str();
   cmd->add_flag("!--no-parallel", opt->parallel, "Skip the parallel-efficiency sweep");
+  cmd->add_flag("!--no-planning", opt->planning, "Skip the planning-against-execution sweep");
   cmd->callback([opt, json, &exit_code] {
     if (!*json) opt->log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
     const auto r = perf::run_bench(*opt);

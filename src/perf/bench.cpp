@@ -20,6 +20,7 @@
 #include "experiment/tasks.hpp"
 #include "load/environment_file.hpp"
 #include "load/experiment_file.hpp"
+#include "run/executor.hpp"
 #include "run/runner.hpp"
 #include "load/robot_file.hpp"
 #include "load/primitives_file.hpp"
@@ -202,6 +203,41 @@ BenchResult run_bench(const BenchOptions& opt) {
       secs += std::chrono::duration<double>(Clock::now() - t0).count();
     }
     out.values["steps_per_s_catalog"] = secs > 0 ? steps / secs : 0;
+  }
+
+  // A step in a real room (office_suite from the bundled file: ~38 walls in sonar range).
+  if (const auto office = opt.environments_glob_dir + "/office_suite.yaml"; std::filesystem::exists(office)) {
+    const auto env = load::load_environment(office);
+    const world::World w(env);
+    const sim::Simulator sim(w, robot, catalog);
+    out.values["step_ns_office"] = time_per_unit(opt, StepWorkload{sim, approach_runs(sim, 16)});
+  }
+
+  // Planning against execution on a fixed catalog sweep, one thread, caches
+  // as in a sweep: control steps simulated per task by the planner (search
+  // edges, cached ones included, and validation rollouts) and by executing
+  // the chosen plan `repetitions` times.
+  if (opt.planning && std::filesystem::exists(opt.planning_experiment)) {
+    const auto spec = load::load_experiment(opt.planning_experiment);
+    const auto points = experiment::sweep_points(spec);
+    const auto tasks = experiment::expand(spec, points);
+    log(fmt::format("planning cost: {} tasks of {}", tasks.size(), opt.planning_experiment));
+    run::Executor ex(spec, points);
+    ex.expect(tasks);
+    double plan_steps = 0, exec_steps = 0, plan_wall = 0, misses = 0;
+    for (const auto& t : tasks) {
+      const auto rec = ex.run(t);
+      plan_steps += static_cast<double>(rec.plan.sim_steps);
+      misses += static_cast<double>(rec.plan.cache_misses);
+      plan_wall += rec.plan.plan_wall_s;
+      for (const auto& e : rec.episodes) exec_steps += static_cast<double>(e.steps);
+    }
+    const double n = static_cast<double>(std::max<std::size_t>(tasks.size(), 1));
+    out.values["plan_steps_per_task_catalog"] = plan_steps / n;
+    out.values["exec_steps_per_task_catalog"] = exec_steps / n;
+    out.values["plan_over_exec_steps_catalog"] = exec_steps > 0 ? plan_steps / exec_steps : 0;
+    out.values["plan_wall_s_catalog"] = plan_wall;
+    out.values["plan_edges_simulated_per_task_catalog"] = misses / n;
   }
 
   // The runner's parallel efficiency T1 / (2 T2) on a fixed sweep, into throw-away databases.

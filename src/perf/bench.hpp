@@ -18,6 +18,8 @@ struct BenchOptions {
   std::string environments_glob_dir = "environments";
   bool parallel = true;            // measure the runner's parallel efficiency
   std::string parallel_experiment = "experiments/bench.yaml";  // the fixed sweep it runs at 1 and 2 threads
+  bool planning = true;            // measure planning against execution on a fixed catalog sweep
+  std::string planning_experiment = "experiments/bench-plan.yaml";  // run on one thread
   std::function<void(const std::string&)> log;  // progress lines (may be empty)
 };
 
