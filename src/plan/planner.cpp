@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <tuple>
 #include <unordered_map>
@@ -205,7 +206,7 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
 }
 
 Plan Planner::search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
-                     std::uint64_t pair_seed) const {
+                     std::uint64_t pair_seed, int length_limit) const {
   Plan out;
   const auto& env = sim_.world().env();
   const bool moving = has_moving(env);
@@ -220,7 +221,7 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
   }
   out.reference_length_m = ref.length_m;
   out.max_commands = command_bound(ref.length_m);
-  const int K = out.max_commands;
+  const int K = std::min(out.max_commands, length_limit);
 
   const sim::RobotState s0 = sim::start_state(start);
   if (visible_landmarks(s0).empty()) {
@@ -446,22 +447,29 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
   const std::string key = fmt::format("{}|{}|{}|{}", hex64(pair_seed), start.id, goal.id, fmt::join(key_set, ","));
   Plan out;
   memo_->plans.get_or_compute(key, out, [&] {
-    Plan own = search(start, goal, set, pair_seed);
-    if (own.status == Status::unreachable || own.status == Status::no_visible_landmark) return own;
     // A superset considers the plan each named subset chooses (same pair, same
-    // validation seeds), so its choice is never less robust.
-    Candidate best;
-    bool have = own.status == Status::found;
-    if (have) best = {own.commands, own.validation, ""};
+    // validation seeds), so its choice is never less robust. A subset's plan
+    // that was accepted without a failed rollout cannot be beaten by a longer
+    // plan, so the superset's own search stops at its length.
+    std::vector<Candidate> subs;
+    int limit = std::numeric_limits<int>::max();
     for (const auto& [name, prims] : sim_.catalog().sets) {
       const auto sub = sorted_set(prims);
       if (sub.size() >= key_set.size() || !std::includes(key_set.begin(), key_set.end(), sub.begin(), sub.end()))
         continue;
       const Plan p = plan(start, goal, prims, pair_seed);
       if (p.status != Status::found) continue;
-      Candidate c{p.commands, p.validation, name};
-      if (!have || better(c, best)) best = c, have = true;
+      subs.push_back({p.commands, p.validation, name});
+      if (p.validation.accepted && p.validation.successes == p.validation.runs)
+        limit = std::min(limit, static_cast<int>(p.commands.size()));
     }
+    Plan own = search(start, goal, set, pair_seed, limit);
+    if (own.status == Status::unreachable || own.status == Status::no_visible_landmark) return own;
+    Candidate best;
+    bool have = own.status == Status::found;
+    if (have) best = {own.commands, own.validation, ""};
+    for (const auto& c : subs)
+      if (!have || better(c, best)) best = c, have = true;
     if (have && !best.from.empty()) {
       own.status = Status::found;
       own.commands = best.commands;

@@ -139,8 +139,9 @@ class Planner {
   int command_bound(double reference_length_m) const;
 
  private:
+  // length_limit: no plan longer than this is wanted (a subset already has a perfect one that long).
   Plan search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
-              std::uint64_t pair_seed) const;
+              std::uint64_t pair_seed, int length_limit) const;
   Validation validate(const world::Start& start, const world::Goal& goal, const std::vector<sim::Command>& cmds,
                       std::uint64_t pair_seed) const;
 
