@@ -303,21 +303,26 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
   std::vector<Node> nodes;
   std::vector<Pending> pending;
   std::unordered_map<Place, int, PlaceHash> depth_of;  // place -> lowest depth it was reached at
-  // (f, deeper first, optimistic gap, cost driven so far, first queued)
+  // (f, deeper first, the target's distance from the goal, cost driven so
+  // far, first queued). f is admissible (the proofs rest on it); within one f
+  // the command whose target is nearest the goal goes first, since a command
+  // ends near its target whatever its bound allows.
   using Item = std::tuple<int, int, double, double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   auto commands_to = [&](double gap_m) { return D > 0 ? static_cast<int>(std::ceil(gap_m / D - 1e-9)) : 0; };
+  auto target_gap = [&](const Node& from, const sim::Command& c) {
+    std::vector<const world::Landmark*> ls;
+    for (const auto& id : c.landmarks) ls.push_back(env.find_landmark(id));
+    const world::Vec2 t = sim_.target_point(ls, from.state.time);
+    return std::max(0.0, std::hypot(t.x() - goal.at.x(), t.y() - goal.at.y()) - goal.radius);
+  };
   // What a command could do at best: end within its end radius of its target
   // (landmarks standing still), and never farther than D from where it starts.
-  auto optimistic_gap = [&](const Node& from, const sim::Command& c) {
+  auto optimistic_gap = [&](const Node& from, const sim::Command& c, double to_target_gap) {
     double g = std::max(0.0, gap(from.state) - D);
     if (!moving) {
       const auto* e = sim_.catalog().find(c.primitive);
-      std::vector<const world::Landmark*> ls;
-      for (const auto& id : c.landmarks) ls.push_back(env.find_landmark(id));
-      const world::Vec2 t = sim_.target_point(ls, from.state.time);
-      const double to_goal = std::hypot(t.x() - goal.at.x(), t.y() - goal.at.y()) - goal.radius;
-      g = std::max(g, to_goal - e->impl->end_radius(e->params, sim_.profile().tracking_range));
+      g = std::max(g, to_target_gap - e->impl->end_radius(e->params, sim_.profile().tracking_range));
     }
     return g;
   };
@@ -325,11 +330,11 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     ++out.expansions;
     const int d = nodes[idx].depth + 1;
     for (auto& c : candidates(nodes[idx].state)) {
-      const double g = optimistic_gap(nodes[idx], c);
-      const int f = d + commands_to(g);
+      const double tg = target_gap(nodes[idx], c);
+      const int f = d + commands_to(optimistic_gap(nodes[idx], c, tg));
       if (f > K) continue;  // no plan through it within the bound
       pending.push_back({idx, std::move(c)});
-      open.emplace(f, -d, g, nodes[idx].cost, static_cast<int>(pending.size()) - 1);
+      open.emplace(f, -d, tg, nodes[idx].cost, static_cast<int>(pending.size()) - 1);
     }
   };
   out.best_distance_m = gap(s0);
