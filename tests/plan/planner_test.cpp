@@ -1,6 +1,9 @@
 // The operator model on purpose-built environments (tests/data/plan/).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <functional>
+
 #include "geometry/free_space.hpp"
 #include "load/environment_file.hpp"
 #include "plan/planner.hpp"
@@ -125,6 +128,70 @@ TEST(Planner, ChainOfKCommandsIsNoPlanAtKMinusOneAndFoundAtK) {
   plan::Bounds b;
   b.max_commands = 2;
   EXPECT_EQ(f.plan("foot", "top", "full", b).status, plan::Status::no_plan);
+}
+
+// A proof checked by brute force: every sequence of at most k commands
+// (each on a landmark in sight where it starts, from the actual end state,
+// without the search's merging of nearby states) misses the goal, wherever
+// the planner says no_plan; and where it finds a plan, brute force finds one
+// no shorter.
+TEST(Planner, NoPlanAgreesWithEnumeratingEverySequence) {
+  struct Case {
+    const char* file;
+    const char* start;
+    const char* goal;
+    const char* set;
+    int k;
+  };
+  for (const Case& c : {Case{"staircase.yaml", "foot", "top", "approach_only", 2},
+                        Case{"staircase.yaml", "foot", "top", "approach_only", 3},
+                        Case{"barrier.yaml", "west", "behind", "approach_only", 3},
+                        Case{"barrier.yaml", "west", "behind", "paper", 2}}) {
+    Fixture f(c.file);
+    plan::Bounds b;
+    b.max_commands = c.k;
+    b.validate_noise = false;
+    const auto p = f.plan(c.start, c.goal, c.set, b);
+    ASSERT_TRUE(p.status == plan::Status::found || p.status == plan::Status::no_plan) << p.detail;
+    const plan::Planner planner(f.sim, f.fs, b);
+    const auto* goal = f.env.find_goal(c.goal);
+    int shortest = 0;  // 0: none within k
+    std::function<void(const sim::RobotState&, int)> walk = [&](const sim::RobotState& s, int depth) {
+      if (depth == c.k) return;
+      for (const auto& prim : *f.catalog.find_set(c.set)) {
+        if (!f.catalog.find(prim)->impl->moves() || f.catalog.find(prim)->impl->landmark_count() != 1) continue;
+        for (const auto& l : planner.visible_landmarks(s)) {
+          sim::RobotState t = s;
+          if (f.sim.run_command(t, {prim, {l}}, nullptr, nullptr, 0).outcome != sim::Outcome::reached) continue;
+          if (std::hypot(t.x - goal->at.x(), t.y - goal->at.y()) <= goal->radius &&
+              (shortest == 0 || depth + 1 < shortest))
+            shortest = depth + 1;
+          walk(t, depth + 1);
+        }
+      }
+    };
+    walk(sim::start_state(*f.env.find_start(c.start)), 0);
+    if (p.status == plan::Status::no_plan) {
+      EXPECT_EQ(shortest, 0) << c.file << " " << c.set << " k=" << c.k << ": a sequence of " << shortest
+                             << " reaches the goal, but the planner claims a proof";
+    } else {
+      ASSERT_GT(shortest, 0);
+      EXPECT_EQ(static_cast<int>(p.commands.size()), shortest) << c.file << " " << c.set << " k=" << c.k;
+    }
+  }
+}
+
+// The model's bounds (Primitive::reach and end_radius) hold for the commands
+// the planner simulates in the bundled environments: none was left uncounted.
+TEST(Planner, CommandsStayWithinTheModelsBoundsInBundledRooms) {
+  for (const char* file : {"environments/living_room.yaml", "environments/u_trap.yaml"}) {
+    Fixture f(file);
+    for (const auto& s : f.env.starts)
+      for (const auto& g : f.env.goals) {
+        const auto p = f.plan(s.id, g.id, "paper");
+        EXPECT_EQ(p.excluded, 0) << file << " " << s.id << "->" << g.id << ": " << p.excluded_example;
+      }
+  }
 }
 
 TEST(Planner, TinyBudgetIsUnknownNeverNoPlan) {
