@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "store/merge.hpp"
+#include "store/writer_lock.hpp"
 
 namespace deixis::app {
 
@@ -25,6 +26,7 @@ void add_merge(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("inputs", a->inputs, "Input databases")->required();
   cmd->callback([a, &exit_code] {
+    const store::WriterLock lock(a->out);  // no run or merge writes OUT meanwhile
     const auto s = store::merge_databases(a->out, a->inputs);
     std::printf("%s\n", fmt::format("{}: merged {} input(s): {} task(s) added ({} episodes), {} already present with "
                                     "equal results{}",

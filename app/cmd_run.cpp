@@ -26,6 +26,7 @@
 #include "run/executor.hpp"
 #include "run/runner.hpp"
 #include "store/result_store.hpp"
+#include "store/writer_lock.hpp"
 
 namespace deixis::app {
 
@@ -116,6 +117,8 @@ int run_experiment(const RunArgs& a) {
   store::ExperimentMeta meta;
   meta.name = spec.name;
   meta.config_json = experiment::config_json(spec);
+  // One writer at a time, for the run's whole life (before --force may discard anything).
+  const store::WriterLock lock(db_path);
   store::ResultStore db = [&] {
     try {
       return store::ResultStore::open(db_path, meta, a.force);

@@ -215,6 +215,32 @@ TEST_F(RunCommand, KilledPartwayAndResumedEqualsUninterrupted) {
   EXPECT_EQ(report(db), *baseline_);
 }
 
+// One writer per database: runs started beside a live run (the same
+// definition, --force, another --param) are refused at once, naming the
+// holder, and write nothing; the first run's result equals an undisturbed one.
+TEST_F(RunCommand, SecondWriterIsRefusedAndTheFirstRunsUndisturbed) {
+  const std::string db = dir_ + "/shared.db";
+  const auto first = spawn({"run", kSmoke, "--db", db, "--threads", "2", "--progress", "none"},
+                           {{"DEIXIS_TEST_TASK_DELAY_MS", "300"}});
+  ASSERT_TRUE(wait_for_tasks(db, 1, first.pid)) << read_file(first.err_path);
+  for (const auto& extra : std::vector<std::vector<std::string>>{
+           {}, {"--force"}, {"--param", "robot.max_speed=1.0", "--force"}, {"--max-attempts", "1"}}) {
+    std::vector<std::string> args{"run", kSmoke, "--db", db, "--progress", "none"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto second = deixis(args);
+    EXPECT_EQ(second.exit_code, 1) << second.out << second.err;
+    EXPECT_NE(second.err.find("another deixis is writing this database"), std::string::npos) << second.err;
+    EXPECT_NE(second.err.find("pid " + std::to_string(first.pid)), std::string::npos) << second.err;
+  }
+  const auto r = wait_for(first);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(report(db), *baseline_);
+  // The lock went with its holder: the next run resumes (everything is stored).
+  const auto again = deixis({"run", kSmoke, "--db", db, "--progress", "none"});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find(std::to_string(kSmokeTasks) + " skipped"), std::string::npos) << again.out;
+}
+
 TEST_F(RunCommand, SigtermSavesExitsNonZeroAndResumes) {
   const std::string db = dir_ + "/term.db";
   const auto c = spawn({"run", kSmoke, "--db", db, "--threads", "2", "--progress", "none"},

@@ -1,0 +1,60 @@
+#include "store/writer_lock.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "common/version.hpp"
+#include "store/result_store.hpp"
+#include "store/store_impl.hpp"
+
+namespace deixis::store {
+
+namespace {
+
+std::string read_holder(int fd) {
+  char buf[512];
+  const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+  if (n <= 0) return "another process";
+  std::string s(buf, static_cast<std::size_t>(n));
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
+  return s.empty() ? "another process" : s;
+}
+
+}  // namespace
+
+WriterLock::WriterLock(const std::string& db_path) : path_(db_path + ".lock") {
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw StoreError(fmt::format("{}: cannot create the writer lock file: {}", path_, std::strerror(errno)));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    const std::string holder = err == EWOULDBLOCK ? read_holder(fd_) : "";
+    ::close(fd_);
+    fd_ = -1;
+    if (err == EWOULDBLOCK)
+      throw StoreError(fmt::format(
+          "{}: another deixis is writing this database ({}); refusing to write beside it (wait for it, stop it, or "
+          "choose another database)",
+          db_path, holder));
+    throw StoreError(fmt::format("{}: cannot lock {}: {}", db_path, path_, std::strerror(err)));
+  }
+  // Who holds it, for the refusal a second writer prints.
+  const std::string me = fmt::format("pid {} on {}, since {}", ::getpid(), host_name(), detail::now_utc());
+  if (::ftruncate(fd_, 0) == 0) {
+    const ssize_t w = ::pwrite(fd_, me.data(), me.size(), 0);
+    (void)w;  // the lock holds without the note
+  }
+}
+
+WriterLock::~WriterLock() {
+  if (fd_ >= 0) ::close(fd_);  // releases the flock; the file stays (removing it would race a new holder)
+}
+
+}  // namespace deixis::store
