@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "common/files.hpp"
+
 namespace deixis {
 
 std::uint64_t stable_hash(std::string_view bytes, std::uint64_t seed) {
@@ -47,6 +49,7 @@ std::uint64_t StableHasher::digest() const {
 }
 
 std::string file_hash_hex(const std::string& path) {
+  if (const auto why = not_a_regular_file(path); !why.empty()) throw std::runtime_error(fmt::format("{}: {}", path, why));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(fmt::format("{}: cannot read file", path));
   std::ostringstream ss;

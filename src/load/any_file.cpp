@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "common/files.hpp"
 #include "load/environment_file.hpp"
 #include "load/experiment_file.hpp"
 #include "load/primitives_file.hpp"
@@ -27,6 +28,7 @@ namespace {
 // Top-level keys by a cheap line scan (no YAML parse: the real loader reports problems).
 std::set<std::string> top_level_keys(const std::string& path) {
   std::set<std::string> keys;
+  if (!not_a_regular_file(path).empty()) return keys;  // the loader reports why
   std::ifstream in(path);
   std::string line;
   for (int n = 0; n < 4000 && std::getline(in, line); ++n) {

@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
 
+#include "common/files.hpp"
+
 namespace deixis::load::detail {
 
 namespace {
@@ -267,6 +269,10 @@ std::optional<YAML::Node> parse_file(Ctx& ctx, const std::string& path) {
   }
   if (std::filesystem::is_directory(path, ec)) {
     ctx.error(kFileStart, "$", "is a directory, not a YAML file");
+    return std::nullopt;
+  }
+  if (const auto why = not_a_regular_file(path); !why.empty()) {
+    ctx.error(kFileStart, "$", why);
     return std::nullopt;
   }
   std::ifstream in(path, std::ios::binary);

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "common/files.hpp"
 #include "common/version.hpp"
 #include "report/csv_report.hpp"
 #include "report/html_escape.hpp"
@@ -27,6 +28,7 @@ using json = nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string read_all(const std::string& path) {
+  if (const auto why = not_a_regular_file(path); !why.empty()) throw CompareError(fmt::format("{}: {}", path, why));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CompareError(fmt::format("{}: cannot read", path));
   std::ostringstream ss;
@@ -257,6 +259,7 @@ ResultSet load_result_set(const std::string& path) {
       throw CompareError(fmt::format("{}: a folder without episodes.csv (give a database, an episodes.csv or a report folder)", path));
     return load_csv(path, csv);
   }
+  if (const auto why = not_a_regular_file(path); !why.empty()) throw CompareError(fmt::format("{}: {}", path, why));
   std::string head;
   {
     std::ifstream in(path, std::ios::binary);

@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "common/files.hpp"
 #include "common/hash.hpp"
 #include "common/version.hpp"
 #include "store/store_impl.hpp"
@@ -339,6 +340,7 @@ void check_existing_file(const std::string& path) {
     if (!fs::is_directory(dir, ec)) throw StoreError(fmt::format("{}: folder {} does not exist", path, dir.string()));
     throw StoreError(fmt::format("{}: no such file", path));
   }
+  if (const auto why = not_a_regular_file(path); !why.empty()) throw StoreError(fmt::format("{}: {}", path, why));
 }
 
 std::string percent_encode_path(const std::string& p) {
