@@ -16,6 +16,7 @@ void add_compare(CLI::App& app, int& exit_code) {
   struct Args {
     std::string base, current, html;
     double tolerance = -1, alpha = 0.05;
+    bool allow_missing = false, unpaired = false;
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -31,6 +32,10 @@ void add_compare(CLI::App& app, int& exit_code) {
                   "significant (one-sided exact McNemar test at --alpha)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--alpha", a->alpha, "Significance level of the default rule")->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  cmd->add_flag("--allow-missing", a->allow_missing,
+                "Scenarios of BASE missing from CURRENT are not a regression (default: they are)");
+  cmd->add_flag("--unpaired", a->unpaired,
+                "Compare results of different experiments (name, seed, repetitions, configuration); default: refused");
   cmd->callback([a, &exit_code] {
     try {
       const auto base = report::load_result_set(a->base);
@@ -38,6 +43,8 @@ void add_compare(CLI::App& app, int& exit_code) {
       report::CompareOptions opt;
       if (a->tolerance >= 0) opt.tolerance = a->tolerance;
       opt.alpha = a->alpha;
+      opt.allow_missing = a->allow_missing;
+      opt.unpaired = a->unpaired;
       const auto result = report::compare(base, current, opt);
       for (const auto& w : result.warnings) std::fprintf(stderr, "deixis compare: warning: %s\n", w.c_str());
       const std::string text = report::compare_text(result);
@@ -47,6 +54,9 @@ void add_compare(CLI::App& app, int& exit_code) {
         std::printf("%s\n", a->html.c_str());
       }
       exit_code = result.regressed ? 1 : 0;
+    } catch (const report::DifferentExperiments& e) {
+      std::fprintf(stderr, "deixis compare: error: %s (--unpaired compares them anyway)\n", e.what());
+      exit_code = 2;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "deixis compare: error: %s\n", e.what());
       exit_code = 2;

@@ -280,7 +280,24 @@ CompareResult compare(const ResultSet& base, const ResultSet& current, const Com
   r.tolerance = opt.tolerance;
   r.alpha = opt.alpha;
 
-  if (base.experiment != current.experiment)
+  const bool other_name = base.experiment != current.experiment;
+  const bool other_config = !base.config_hash.empty() && !current.config_hash.empty() && base.config_hash != current.config_hash;
+  if ((other_name || other_config) && !opt.unpaired) {
+    std::vector<std::string> diffs;
+    if (other_config) {
+      try {
+        json_diff(json::parse(base.config_json), json::parse(current.config_json), "", diffs, 8);
+      } catch (const json::exception&) {
+      }
+    }
+    throw DifferentExperiments(fmt::format(
+        "{} and {} are results of different experiments ({}{}{}): refusing an unpaired comparison", base.source,
+        current.source,
+        other_name ? fmt::format("BASE is '{}', CURRENT is '{}'", base.experiment, current.experiment)
+                   : fmt::format("config hash {} vs {}", base.config_hash, current.config_hash),
+        diffs.empty() ? "" : ": ", fmt::join(diffs, "; ")));
+  }
+  if (other_name)
     r.warnings.push_back(fmt::format("different experiments: BASE is '{}', CURRENT is '{}'", base.experiment, current.experiment));
   if (base.config_hash.empty() || current.config_hash.empty()) {
     r.warnings.push_back(fmt::format("the experiment config of {} is unknown (an episodes.csv without meta.json): "
@@ -328,6 +345,10 @@ CompareResult compare(const ResultSet& base, const ResultSet& current, const Com
                                      r.only_base, r.only_current, r.common_episodes));
   if (r.common_episodes == 0)
     throw CompareError(fmt::format("{} and {} have no scenario in common: nothing to compare", base.source, current.source));
+  if (r.only_base > 0 && !opt.allow_missing) {
+    r.missing = fmt::format("{} episode(s) of BASE are missing from CURRENT: what was not run cannot pass", r.only_base);
+    r.regressed = true;
+  }
 
   struct Acc {
     std::vector<PairSummary> base, current;
@@ -490,6 +511,7 @@ std::string compare_text(const CompareResult& r) {
                        f.sweep_point.empty() || f.sweep_point == "{}" ? "" : " " + f.sweep_point, f.base_plan_status,
                        f.current_plan_status);
   }
+  if (!r.missing.empty()) o += fmt::format("\nmissing: {}\n", r.missing);
   o += r.regressed ? "\nverdict: REGRESSION\n" : "\nverdict: no regression\n";
   return o;
 }
@@ -510,6 +532,7 @@ std::string compare_html(const CompareResult& r) {
   h += fmt::format("<p class=\"verdict {}\">{}</p>\n", r.regressed ? "bad" : "ok",
                    r.regressed ? "Regression" : "No regression");
   for (const auto& w : r.warnings) h += fmt::format("<p class=\"warning\">{}</p>\n", e(w));
+  if (!r.missing.empty()) h += fmt::format("<p class=\"warning\">Missing: {}</p>\n", e(r.missing));
   h += fmt::format("<p>{} common episodes compared. Rule: {}. Changes in percentage points with 95% intervals of the "
                    "paired difference; p: one-sided exact McNemar test on the flipped outcomes.</p>\n",
                    r.common_episodes,

@@ -21,6 +21,12 @@ class CompareError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+// The two result sets come from different experiments (name, seed,
+// repetitions or configuration), and an unpaired comparison was not asked for.
+class DifferentExperiments : public CompareError {
+ public:
+  using CompareError::CompareError;
+};
 
 struct ScenarioEpisode {
   std::string environment, env_hash, start, goal, primitive_set, sweep_point;
@@ -49,6 +55,12 @@ struct CompareOptions {
   // that is significant at `alpha` (one-sided exact McNemar) counts.
   std::optional<double> tolerance;
   double alpha = 0.05;
+  // Scenarios of BASE missing from CURRENT (a run killed partway, a smaller
+  // experiment) are a regression unless allowed: a gate must not pass on
+  // what it did not see.
+  bool allow_missing = false;
+  // Different experiments are refused (DifferentExperiments) unless asked for.
+  bool unpaired = false;
 };
 
 struct Side {
@@ -88,6 +100,7 @@ struct CompareResult {
   // budget_exhausted (unknown): what is known changed, not the coverage; never
   // a regression or an improvement.
   std::vector<FlippedPair> knowledge;
+  std::string missing;  // BASE scenarios missing from CURRENT, as a regression's reason ("" none, or allowed)
   std::optional<double> tolerance;
   double alpha = 0.05;
   bool regressed = false;

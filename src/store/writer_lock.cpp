@@ -31,8 +31,12 @@ std::string read_holder(int fd) {
 
 WriterLock::WriterLock(const std::string& db_path) : path_(db_path + ".lock") {
   fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0)
-    throw StoreError(fmt::format("{}: cannot create the writer lock file: {}", path_, std::strerror(errno)));
+  if (fd_ < 0) {
+    // A folder this process cannot write into holds no database it could
+    // write either: the store refuses it with its own message, naming the database.
+    if (errno == EROFS || errno == EACCES || errno == EPERM) return;
+    throw StoreError(fmt::format("{}: cannot create its writer lock file {}: {}", db_path, path_, std::strerror(errno)));
+  }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     const std::string holder = err == EWOULDBLOCK ? read_holder(fd_) : "";

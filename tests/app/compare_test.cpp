@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include "support/test_paths.hpp"
 
@@ -91,7 +92,8 @@ TEST(CompareApp, DegradedCatalogRegressesAndListsTheFlippedPairs) {
                       source_dir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
-  r = run_deixis({"compare", smoke_db(), dir + "/degraded.db", "--tolerance", "0.1", "--html", dir + "/c.html"});
+  // The catalog changed, so the configuration did: an unpaired comparison, asked for.
+  r = run_deixis({"compare", smoke_db(), dir + "/degraded.db", "--tolerance", "0.1", "--html", dir + "/c.html", "--unpaired"});
   EXPECT_EQ(r.exit_code, 1) << r.out;
   EXPECT_NE(r.err.find("experiment configs differ"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("primitive_sets.paper"), std::string::npos) << r.err;
@@ -113,13 +115,16 @@ TEST(CompareApp, SweepParameterThatBreaksEverythingIsASignificantRegression) {
                        "robot.tracking_range=0.5", "--threads", "2", "--progress", "none"},
                       source_dir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = run_deixis({"compare", smoke_db(), dir + "/blind.db"});
+  r = run_deixis({"compare", smoke_db(), dir + "/blind.db", "--unpaired"});  // another configuration, asked for
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.out.find("dropped significantly"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("crisman1993_open_field: origin -> at_target [approach_only]"), std::string::npos) << r.out;
 }
 
-TEST(CompareApp, MismatchedExperimentsWarnAndCompareOnlyCommonScenarios) {
+// A gate that cannot be fooled: another experiment is refused unless
+// --unpaired; BASE scenarios missing from CURRENT (a smaller or killed run)
+// are a regression unless --allow-missing.
+TEST(CompareApp, DifferentExperimentsAreRefusedAndMissingScenariosRegress) {
   const auto dir = temp_dir("compare-mismatch");
   auto smoke = read_file(source_path("experiments/smoke.yaml"));
   auto other = replace_all(replace_all(smoke, "name: smoke", "name: smoke_subset"), "goals: [at_target, red_flag, behind_u, shed_door]",
@@ -129,10 +134,29 @@ TEST(CompareApp, MismatchedExperimentsWarnAndCompareOnlyCommonScenarios) {
   auto r = run_deixis({"run", exp, "--db", dir + "/subset.db", "--threads", "2", "--progress", "none"}, source_dir());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_deixis({"compare", smoke_db(), dir + "/subset.db"});
-  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.err.find("different experiments: BASE is 'smoke', CURRENT is 'smoke_subset'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("different experiments (BASE is 'smoke', CURRENT is 'smoke_subset'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--unpaired"), std::string::npos) << r.err;
+  r = run_deixis({"compare", smoke_db(), dir + "/subset.db", "--unpaired"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("8 episode(s) only in BASE"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("8 episode(s) of BASE are missing from CURRENT"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("verdict: REGRESSION"), std::string::npos) << r.out;
+  r = run_deixis({"compare", smoke_db(), dir + "/subset.db", "--unpaired", "--allow-missing"});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("8 common episodes compared"), std::string::npos) << r.out;
+  // The same experiment killed partway: no --unpaired needed, and still a regression.
+  const auto killed = dir + "/killed.db";
+  fs::copy_file(smoke_db(), killed);
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(killed.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "DELETE FROM tasks WHERE environment = 'u_trap'", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(db);
+  }
+  r = run_deixis({"compare", smoke_db(), killed});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("missing from CURRENT"), std::string::npos) << r.out;
 }
 
 TEST(CompareApp, ErrorsExitTwo) {

@@ -101,7 +101,17 @@ TEST(Compare, MismatchedSetsWarnAndCompareOnlyCommonScenarios) {
   cur.config_hash = "c2";
   cur.config_json = R"({"repetitions":3})";
   for (auto& e : cur.episodes) e.env_hash = "h2";
-  const auto r = report::compare(base, cur);
+  // Refused by default: another experiment.
+  try {
+    report::compare(base, cur);
+    ADD_FAILURE() << "compared two different experiments";
+  } catch (const report::DifferentExperiments& e) {
+    EXPECT_NE(std::string(e.what()).find("BASE is 'smoke', CURRENT is 'other'"), std::string::npos) << e.what();
+  }
+  report::CompareOptions unpaired;
+  unpaired.unpaired = true;
+  unpaired.allow_missing = true;
+  const auto r = report::compare(base, cur, unpaired);
   EXPECT_EQ(r.common_episodes, 4);
   EXPECT_EQ(r.only_base, 4);
   EXPECT_EQ(r.only_current, 0);
@@ -112,7 +122,15 @@ TEST(Compare, MismatchedSetsWarnAndCompareOnlyCommonScenarios) {
   EXPECT_NE(all.find("repetitions: 2 -> 3"), std::string::npos) << all;
   EXPECT_NE(all.find("environment file 'room' differs"), std::string::npos) << all;
   EXPECT_NE(all.find("4 episode(s) only in BASE"), std::string::npos) << all;
-  EXPECT_FALSE(r.regressed);
+  EXPECT_FALSE(r.regressed);  // missing allowed
+  unpaired.allow_missing = false;
+  const auto strict = report::compare(base, cur, unpaired);
+  EXPECT_TRUE(strict.regressed);
+  EXPECT_NE(strict.missing.find("4 episode(s) of BASE are missing"), std::string::npos) << strict.missing;
+  // Only the configuration differs: refused too.
+  auto same_name = cur;
+  same_name.experiment = base.experiment;
+  EXPECT_THROW(report::compare(base, same_name), report::DifferentExperiments);
 }
 
 // no_plan (proved none) <-> budget_exhausted (unknown) is a change of what is
