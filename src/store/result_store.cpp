@@ -554,10 +554,15 @@ ResultStore::Impl::~Impl() {
 }
 
 Stmt& ResultStore::Impl::st(const char* sql) {
-  auto& p = stmts_[sql];
-  if (!p) p = std::make_unique<Stmt>(db, path, sql);
-  p->reset();
-  return *p;
+  auto it = stmts_.find(sql);
+  if (it == stmts_.end()) {
+    // Prepared before it is cached: a statement that fails to prepare (a
+    // tampered schema) leaves no empty slot for exec() to reset.
+    auto made = std::make_unique<Stmt>(db, path, sql);
+    it = stmts_.emplace(sql, std::move(made)).first;
+  }
+  it->second->reset();
+  return *it->second;
 }
 
 void ResultStore::Impl::exec(const char* sql, std::string_view doing) {
@@ -579,6 +584,20 @@ void ResultStore::Impl::load_meta() {
       if (std::find(have.begin(), have.end(), t) == have.end())
         throw NotADeixisDatabase(fmt::format("{}: is not a complete deixis results database (no table '{}')", path, t));
   }
+  // Every column this schema version has, by name: a renamed or dropped one
+  // is named here, instead of failing in whichever statement first reads it.
+  auto check_columns = [&](const char* table, auto columns) {
+    Stmt c(db, path, fmt::format("SELECT name FROM pragma_table_info('{}')", table));
+    std::vector<std::string> have;
+    while (c.step()) have.push_back(c.text(0));
+    for (const auto& col : columns)
+      if (col.since <= schema && std::find(have.begin(), have.end(), col.name) == have.end())
+        throw NotADeixisDatabase(fmt::format(
+            "{}: table '{}' has no column '{}' (renamed or dropped: not a database deixis wrote, schema {})", path,
+            table, col.name, schema));
+  };
+  check_columns("tasks", detail::task_columns());
+  check_columns("episodes", detail::episode_columns());
   Stmt s(db, path,
          "SELECT name, config_json, config_hash, code_version, host, created_utc, updated_utc FROM experiment "
          "WHERE id = 1");

@@ -1,6 +1,8 @@
-// Inputs that are not regular files are refused at once, through the real
-// binary: /dev/zero would never end and a FIFO would block its reader.
+// Hostile files through the real binary: inputs that are not regular files
+// are refused at once (/dev/zero would never end, a FIFO would block its
+// reader), and a tampered store is an error, not a crash.
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <signal.h>
 #include <sys/stat.h>
@@ -56,6 +58,31 @@ TEST(HostileFiles, DevicesAndFifosAreRefusedAtOnce) {
   }
   EXPECT_FALSE(test::folder_listing(dir).empty());  // only the FIFO: nothing was written
   for (const auto& f : test::folder_listing(dir)) EXPECT_EQ(f, "pipe.yaml");
+}
+
+// A renamed column (a tampered or foreign store) is a clear error naming the
+// table and column in run, report and compare, never a crash; nothing is left beside it.
+TEST(HostileFiles, RenamedColumnIsAnErrorNamingItNotACrash) {
+  const auto dir = test::temp_dir("tampered");
+  const std::string db = dir + "/s.db";
+  const auto smoke = test::source_path("experiments/smoke.yaml");
+  ASSERT_EQ(test::run_deixis({"run", smoke, "--db", db, "--progress", "none"}, test::source_dir()).exit_code, 0);
+  {
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(h, "ALTER TABLE episodes RENAME COLUMN path_length_m TO plm", nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(h);
+  }
+  const std::string says = "table 'episodes' has no column 'path_length_m'";
+  for (const auto& args : std::vector<std::vector<std::string>>{{"report", db, "--out", dir + "/rep"},
+                                                                {"compare", db, db},
+                                                                {"run", smoke, "--db", db, "--progress", "none"}}) {
+    const auto r = run_or_kill(args);
+    EXPECT_EQ(r.signal, 0) << args[0] << ": crashed or hung";
+    EXPECT_EQ(r.exit_code, args[0] == "compare" ? 2 : 1) << args[0] << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args[0] << ": " << r.err;
+  }
+  for (const auto& f : test::folder_listing(dir)) EXPECT_TRUE(f == "s.db" || f == "s.db.lock") << f << " left behind";
 }
 
 }  // namespace
