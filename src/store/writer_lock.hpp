@@ -3,10 +3,11 @@
 // holds an exclusive advisory lock (flock) on DB.lock beside the database for
 // its whole life. A second writer is refused at once, with the holder's host,
 // PID and start time, instead of interleaving its results with the first
-// one's (or counting the first one's running tasks as crashed). The kernel
-// drops the lock when the holder exits, even on SIGKILL, so a stale lock file
-// never blocks. flock is not honoured by every network file system (older
-// NFS): there, run one writer per database (docs/reliability.md).
+// one's (or counting the first one's running tasks as crashed). The holder
+// removes the file as it lets go; after a SIGKILL the kernel drops the lock
+// and the file left behind never blocks. flock is not honoured by every
+// network file system (older NFS): there, run one writer per database
+// (docs/reliability.md).
 #include <string>
 
 namespace deixis::store {
@@ -14,7 +15,8 @@ namespace deixis::store {
 class WriterLock {
  public:
   // Takes the lock for `db_path`; throws StoreError naming the holder when
-  // another process has it, or when the lock file cannot be made.
+  // another process has it. Takes none where no database could be written
+  // (a missing or read-only folder): the store refuses those itself.
   explicit WriterLock(const std::string& db_path);
   ~WriterLock();
   WriterLock(const WriterLock&) = delete;

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <string>
 #include <thread>
 #include <vector>
@@ -83,6 +84,46 @@ TEST(HostileFiles, RenamedColumnIsAnErrorNamingItNotACrash) {
     EXPECT_NE(r.err.find(says), std::string::npos) << args[0] << ": " << r.err;
   }
   for (const auto& f : test::folder_listing(dir)) EXPECT_TRUE(f == "s.db" || f == "s.db.lock") << f << " left behind";
+}
+
+// The report folder is one set: a report killed at any of its renames leaves
+// the old report or the new one in DIR, never a mix, and the next report
+// clears what the killed one left beside it (strace injects the SIGKILL).
+TEST(HostileFiles, ReportKilledAtEveryRenameLeavesTheOldOrTheNewSet) {
+  ASSERT_EQ(std::system("strace -o /dev/null true >/dev/null 2>&1"), 0)
+      << "strace is not installed: run scripts/install-deps --with faults";
+  const auto dir = test::temp_dir("report-kill");
+  const auto smoke = test::source_path("experiments/smoke.yaml");
+  ASSERT_EQ(test::run_deixis({"run", smoke, "--db", dir + "/a.db", "--progress", "none"}, test::source_dir()).exit_code, 0);
+  ASSERT_EQ(test::run_deixis({"run", smoke, "--db", dir + "/b.db", "--progress", "none", "--param", "robot.max_speed=1.5"},
+                             test::source_dir()).exit_code, 0);
+  const std::vector<std::string> names{"coverage.csv", "episodes.csv", "index.html", "meta.json", "tasks.csv"};
+  auto contents = [&](const std::string& folder) {
+    std::vector<std::string> c;
+    for (const auto& n : names) c.push_back(test::read_file(folder + "/" + n));
+    return c;
+  };
+  ASSERT_EQ(test::run_deixis({"report", dir + "/a.db", "--out", dir + "/old"}).exit_code, 0);
+  ASSERT_EQ(test::run_deixis({"report", dir + "/b.db", "--out", dir + "/new"}).exit_code, 0);
+  const auto old_set = contents(dir + "/old"), new_set = contents(dir + "/new");
+  int killed = 0;
+  for (int when = 1; when <= 6; ++when) {
+    const std::string out = dir + "/r" + std::to_string(when);
+    ASSERT_EQ(test::run_deixis({"report", dir + "/a.db", "--out", out}).exit_code, 0);
+    const std::string cmd = "strace -f -o /dev/null -e inject=rename,renameat,renameat2:signal=SIGKILL:when=" +
+                            std::to_string(when) + " '" + test::deixis_binary() + "' report '" + dir + "/b.db' --out '" +
+                            out + "' >/dev/null 2>&1";
+    const int rc = std::system(cmd.c_str());
+    killed += rc != 0;
+    const auto now = contents(out);
+    EXPECT_TRUE(now == old_set || now == new_set) << "a mix after a kill at rename " << when;
+    // The next report finishes and removes what the killed one left beside the folder.
+    ASSERT_EQ(test::run_deixis({"report", dir + "/b.db", "--out", out}).exit_code, 0);
+    EXPECT_EQ(contents(out), new_set);
+    for (const auto& f : test::folder_listing(dir))
+      EXPECT_EQ(f.find(".r" + std::to_string(when) + "."), std::string::npos) << f << " left behind";
+  }
+  EXPECT_GT(killed, 0) << "no rename was ever interrupted: the test tested nothing";
 }
 
 }  // namespace
