@@ -171,40 +171,48 @@ std::string Stmt::blob(int c) const {
 }
 bool Stmt::is_null(int c) const { return sqlite3_column_type(s_, c) == SQLITE_NULL; }
 
-// Trace blob: per sample t, x, y, heading, head_pan, cam_left, cam_right, speed
-// as little-endian float32, then command_index as little-endian int32 (36 bytes).
-constexpr std::size_t kTraceSampleBytes = 9 * 4;
+// Trace blob, f64le-v2: per sample t, x, y, heading, head_pan, cam_left,
+// cam_right, speed as little-endian float64, then command_index as
+// little-endian int32 (68 bytes): full precision (a 12 m path near x = 1e9 m
+// is still a path). f32le-v1 (float32, 36 bytes) is read from older files.
+constexpr std::size_t kTraceSampleBytes = 8 * 8 + 4;
+constexpr std::size_t kTraceSampleBytesV1 = 9 * 4;
 
 std::string encode_trace(const std::vector<TracePoint>& samples) {
   std::string out;
   out.reserve(samples.size() * kTraceSampleBytes);
-  auto put = [&out](std::uint32_t b) {
-    for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((b >> (8 * i)) & 0xff));
+  auto put = [&out](std::uint64_t b, int bytes) {
+    for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((b >> (8 * i)) & 0xff));
   };
   for (const auto& p : samples) {
     for (double v : {p.t, p.x, p.y, p.heading_deg, p.head_pan_deg, p.cam_left_deg, p.cam_right_deg, p.speed})
-      put(std::bit_cast<std::uint32_t>(static_cast<float>(v)));
-    put(static_cast<std::uint32_t>(p.command_index));
+      put(std::bit_cast<std::uint64_t>(v), 8);
+    put(static_cast<std::uint32_t>(p.command_index), 4);
   }
   return out;
 }
 
-std::vector<TracePoint> decode_trace(const std::string& blob, const std::string& path) {
-  if (blob.size() % kTraceSampleBytes != 0)
+std::vector<TracePoint> decode_trace(const std::string& blob, const std::string& format, const std::string& path) {
+  const bool v1 = format == "f32le-v1";
+  if (!v1 && format != kTraceFormat)
+    throw NotADeixisDatabase(fmt::format("{}: unknown trace format '{}'", path, format));
+  const std::size_t bytes = v1 ? kTraceSampleBytesV1 : kTraceSampleBytes;
+  if (blob.size() % bytes != 0)
     throw NotADeixisDatabase(fmt::format("{}: a stored trace has {} bytes, not a multiple of {} (corrupt)", path,
-                                         blob.size(), kTraceSampleBytes));
-  std::vector<TracePoint> out(blob.size() / kTraceSampleBytes);
+                                         blob.size(), bytes));
+  std::vector<TracePoint> out(blob.size() / bytes);
   const auto* b = reinterpret_cast<const unsigned char*>(blob.data());
-  auto get = [&b]() {
-    std::uint32_t v = 0;
-    for (int i = 0; i < 4; ++i) v |= static_cast<std::uint32_t>(b[i]) << (8 * i);
-    b += 4;
+  auto get = [&b](int n) {
+    std::uint64_t v = 0;
+    for (int i = 0; i < n; ++i) v |= static_cast<std::uint64_t>(b[i]) << (8 * i);
+    b += n;
     return v;
   };
   for (auto& p : out) {
     double* fields[] = {&p.t, &p.x, &p.y, &p.heading_deg, &p.head_pan_deg, &p.cam_left_deg, &p.cam_right_deg, &p.speed};
-    for (double* f : fields) *f = std::bit_cast<float>(get());
-    p.command_index = static_cast<std::int32_t>(get());
+    for (double* f : fields)
+      *f = v1 ? static_cast<double>(std::bit_cast<float>(static_cast<std::uint32_t>(get(4)))) : std::bit_cast<double>(get(8));
+    p.command_index = static_cast<std::int32_t>(static_cast<std::uint32_t>(get(4)));
   }
   return out;
 }
@@ -657,11 +665,7 @@ void ResultStore::Impl::load_traces(TaskRecord& t) {
   auto& s = st(kSelectTraces);
   s.bind(1, t.task_id);
   t.traces.clear();
-  while (s.step()) {
-    if (s.text(1) != detail::kTraceFormat)
-      throw NotADeixisDatabase(fmt::format("{}: task {}: unknown trace format '{}'", path, t.task_id, s.text(1)));
-    t.traces.emplace_back(static_cast<int>(s.integer(0)), detail::decode_trace(s.blob(2), path));
-  }
+  while (s.step()) t.traces.emplace_back(static_cast<int>(s.integer(0)), detail::decode_trace(s.blob(2), s.text(1), path));
   s.reset();
 }
 
@@ -984,9 +988,7 @@ std::optional<std::vector<TracePoint>> ResultStore::trace(const std::string& tas
   auto& s = impl_->st(kSelectTrace);
   s.bind(1, task_id).bind(2, repetition);
   if (!s.step()) return std::nullopt;
-  if (s.text(0) != detail::kTraceFormat)
-    throw NotADeixisDatabase(fmt::format("{}: task {}: unknown trace format '{}'", impl_->path, task_id, s.text(0)));
-  auto out = detail::decode_trace(s.blob(1), impl_->path);
+  auto out = detail::decode_trace(s.blob(1), s.text(0), impl_->path);
   s.reset();
   return out;
 }

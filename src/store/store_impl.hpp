@@ -21,7 +21,7 @@ inline constexpr std::int32_t kApplicationId = 0x44454958;  // "DEIX" in the fil
 // never written; newer files are refused.
 inline constexpr int kSchemaVersion = 2;
 inline constexpr int kBusyTimeoutMs = 30000;
-inline constexpr const char* kTraceFormat = "f32le-v1";     // 8 float32 + 1 int32 per sample
+inline constexpr const char* kTraceFormat = "f64le-v2";     // 8 float64 + 1 int32 per sample (f32le-v1 read too)
 
 std::string describe(int rc);  // an SQLite result code in plain words
 // Throws StoreError (NotADeixisDatabase for NOTADB/CORRUPT): "PATH: DOING: words (sqlite: msg)".
@@ -100,7 +100,7 @@ const char* select_tasks_sql(int schema, bool ordered);  // ordered: all tasks b
 const char* select_episodes_sql(int schema);           // WHERE task_id = ?1 ORDER BY repetition
 
 std::string encode_trace(const std::vector<TracePoint>& samples);
-std::vector<TracePoint> decode_trace(const std::string& blob, const std::string& path);
+std::vector<TracePoint> decode_trace(const std::string& blob, const std::string& format, const std::string& path);
 
 }  // namespace detail
 

@@ -76,14 +76,14 @@ TEST(ResultStore, RoundTripKeepsEveryField) {
   EXPECT_EQ(back->plan.expansions, 17u);
   EXPECT_EQ(back->plan.cache_misses, 4u);
   EXPECT_EQ(back->plan.plan_wall_s, 0.125);
-  // Traces: sorted by repetition, float32 precision.
+  // Traces: sorted by repetition, full precision.
   ASSERT_EQ(back->traces.size(), 2u);
   EXPECT_EQ(back->traces[0].first, 0);
   ASSERT_EQ(back->traces[1].second.size(), 50u);
   const auto& p = back->traces[1].second[37];
   const auto q = sample_trace(50)[37];
-  EXPECT_EQ(p.t, static_cast<double>(static_cast<float>(q.t)));
-  EXPECT_EQ(p.y, static_cast<double>(static_cast<float>(q.y)));
+  EXPECT_EQ(p.t, q.t);
+  EXPECT_EQ(p.y, q.y);
   EXPECT_EQ(p.command_index, q.command_index);
   EXPECT_EQ(s.trace(t.task_id, 1)->size(), 50u);
   EXPECT_FALSE(s.trace(t.task_id, 2));
@@ -100,6 +100,30 @@ TEST(ResultStore, RoundTripKeepsEveryField) {
   EXPECT_EQ(sum.episodes, 3);
   EXPECT_EQ(sum.successes, 2);
   EXPECT_EQ(sum.traces, 2);
+}
+
+// Traces keep full precision: a 12 m path near x = 1e9 m (which the
+// validator accepts) is still 12 m of distinct points, bit for bit.
+TEST(ResultStore, TracesKeepFullPrecisionFarFromTheOrigin) {
+  const auto dir = test::temp_dir("store");
+  auto t = sample_task();
+  std::vector<TracePoint> far;
+  for (int i = 0; i < 121; ++i)
+    far.push_back({0.1 * i, 1e9 + 0.1 * i, -1e9 + 0.05 * i, 0.1 + i, -30.5, 12.25, -12.25, 1.0 / 3.0, i / 10});
+  t.traces = {{0, far}};
+  {
+    auto s = ResultStore::open(dir + "/far.db", sample_meta());
+    s.write_tasks({t});
+  }
+  const auto back = ResultStore::open_read_only(dir + "/far.db").trace(t.task_id, 0);
+  ASSERT_TRUE(back);
+  ASSERT_EQ(back->size(), far.size());
+  for (std::size_t i = 0; i < far.size(); ++i) {
+    EXPECT_EQ((*back)[i].x, far[i].x) << i;
+    EXPECT_EQ((*back)[i].y, far[i].y) << i;
+    EXPECT_EQ((*back)[i].speed, far[i].speed) << i;
+    EXPECT_EQ((*back)[i].command_index, far[i].command_index) << i;
+  }
 }
 
 TEST(ResultStore, FileHeaderCarriesApplicationIdAndWal) {
