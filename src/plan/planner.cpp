@@ -184,8 +184,11 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
         needed = s;
         break;
       }
+    if (!v.nominal_reached) return v;  // not a plan: nothing to judge
     for (int k = 0; k < N; ++k) {
-      if (v.successes >= needed || v.successes + (N - k) < needed) break;
+      // Decided either way: stop. (A threshold no N runs can meet runs them
+      // all: the lower bound still ranks the candidates.)
+      if (v.successes >= needed || (needed <= N && v.successes + (N - k) < needed)) break;
       StableHasher h;
       h.add(std::string_view("deixis.validate.v1")).add(pair_seed).add(commands_key(cmds)).add(static_cast<std::uint64_t>(k));
       sim::Options opt;
