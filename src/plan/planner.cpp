@@ -245,8 +245,9 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
   };
   auto place = [&](const sim::RobotState& s) {
     const double qh = bounds_.dedup_heading;
-    return Place{std::llround(s.x / bounds_.dedup_xy), std::llround(s.y / bounds_.dedup_xy),
-                 std::llround(wrap_pi(s.heading) / qh) % std::llround(2 * kPi / qh),
+    const long long turns = std::max(1LL, std::llround(2 * kPi / qh));
+    const long long ih = ((std::llround(wrap_pi(s.heading) / qh) % turns) + turns) % turns;  // -pi and pi: one cell
+    return Place{std::llround(s.x / bounds_.dedup_xy), std::llround(s.y / bounds_.dedup_xy), ih,
                  moving ? std::llround(s.time / bounds_.dedup_time) : 0};
   };
 
