@@ -8,7 +8,8 @@ description: Active stereo head on a mobile base with a 24-sonar ring (Crisman 1
 control_period: 0.1      # s (paper: the slowest frame took 100 ms)
 substeps: 10             # integration sub-steps per control period
 max_speed: 3.0           # m/s (paper)
-max_accel: 2.0           # m/s^2 (ours: the paper limits velocity and acceleration, value not given)
+max_accel: 6.0           # m/s^2 (ours: the paper limits velocity and acceleration, value not given; 2.0 before
+                         # the reproduction: it alone cost about 1 s on Figure 6, docs/paper-reproduction.md)
 radius: 0.25             # m (ours: a small indoor base)
 joint_model: first_order # the paper's exp(-rate t) response; or critically_damped
 
@@ -38,9 +39,21 @@ sonar:
 
 mediator:
   safety_distance_m: 1.0 # a reading below this blocks its steering direction (ours)
-  lookahead_s: 1.0       # ... plus the distance covered in this time at the current speed (ours)
-  side_distance_m: 0.45  # readings below this within 45 deg block a direction too (ours)
+  lookahead_s: 0.25      # ... plus the distance covered in this time at the current speed (ours; 1.0 before)
+  side_distance_m: 0.3   # readings below this within 45 deg block a direction too (ours; 0.45 before)
   speed_gain: 1.0        # 1/s: speed <= gain * (free distance ahead - radius): slower when closer
   steering_step_deg: 30  # (paper: the sonar's resolution)
   min_speed: 0.05        # m/s
-  target_gain: 2.0       # 1/s: slows into the stop distance
+  target_gain: 6.0       # 1/s: slows into the stop distance (2.0 before; trails a 1 m/s target by 1/6 m)
+  brake_fraction: 0.75   # of max_accel planned by the braking law v <= sqrt(2 f a s) (ours)
+  turn_slowdown: 1.0     # speed x (1 - k + k cos(steering angle)) while the base turns (ours; 0 = none)
+  corridor: 1            # 1: only echoes that can lie in the robot's corridor block (0: any echo in the cone, before)
+  corridor_margin_m: 0.1 # m: corridor half-width = radius + this
+  vergence_fraction: 0.3 # close no faster than asks this fraction of the cameras' 90 deg/s of vergence (0 = off)
+
+# How the head's servos are coupled and when a stereo range is trusted (ours, docs/robot-model.md).
+tracker:
+  servo_coupling: 1      # 1: servos read the joint below at the sub-step rate, cameras hold their world gaze (0: per period, before)
+  range_frames: 3        # consecutive converged frames a stopping range must agree over (at most 32)
+  range_tolerance: 0.05  # relative spread allowed among them
+  converged_deg: 1.0     # both images within this of centre: converged

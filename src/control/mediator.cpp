@@ -16,6 +16,35 @@ double min_reading_near(const sensors::SonarRing& ring, const sensors::SonarScan
   for (int k = 0; k < n; ++k) m = std::min(m, scan.range[(first + k) % scan.count]);
   return m;
 }
+// Where the nearest echo of each sensor can lie: its cone, or the part a
+// neighbour does not share when that neighbour reads farther (the paper's
+// "interpolate between sensors"). Angles relative to the heading.
+struct Sector {
+  double lo, hi, r;
+};
+int echo_sectors(const sensors::SonarRing& ring, const sensors::SonarScan& scan, Sector* out) {
+  const int N = scan.count;
+  const double half = ring.config().cone / 2, sp = 2 * kPi / N;
+  const double eps = 3 * ring.config().noise + 0.01;  // farther beyond reading noise
+  int n = 0;
+  for (int i = 0; i < N; ++i) {
+    const double r = scan.range[i];
+    if (r >= ring.config().max_range) continue;
+    const double a = ring.sensor_angle(i);
+    double lo = a - half, hi = a + half;
+    if (N >= 3 && sp <= 2 * half) {
+      if (scan.range[(i + 1) % N] > r + eps) hi = std::max(lo, a + sp - half);
+      if (scan.range[(i + N - 1) % N] > r + eps) lo = std::min(hi, a - sp + half);
+    }
+    out[n++] = {lo, hi, r};
+  }
+  return n;
+}
+// Angular distance from direction a to the arc [lo, hi] (0 inside).
+double arc_distance(double a, double lo, double hi) {
+  const double mid = 0.5 * (lo + hi), w = 0.5 * (hi - lo);
+  return std::max(0.0, std::abs(wrap_pi(a - mid)) - w);
+}
 }  // namespace
 
 MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& ring, const sensors::SonarScan& scan,
@@ -25,7 +54,21 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
   // An obstacle blocks only if it is nearer than the target (a target on a wall
   // stands in front of that wall).
   const double block_at = std::min(m.safety_distance + m.lookahead * in.speed, in.target_range - 0.3);
+  Sector sec[sensors::kMaxSonars];
+  const int nsec = m.corridor ? echo_sectors(ring, scan, sec) : 0;
+  const double half_w = p.radius + m.corridor_margin;
+  // Distance along direction a to the nearest echo that can lie in the corridor.
+  auto corridor_free = [&](double a) {
+    double f = ring.config().max_range;
+    for (int i = 0; i < nsec; ++i) {
+      const double d = arc_distance(a, sec[i].lo, sec[i].hi);
+      if (d >= kPi / 2 || sec[i].r * std::sin(d) >= half_w) continue;
+      f = std::min(f, sec[i].r * std::cos(d));
+    }
+    return f;
+  };
   auto clear = [&](double a) {
+    if (m.corridor) return corridor_free(a) >= block_at;
     int first, n;
     ring.sensors_covering(a, first, n);
     for (int k = 0; k < n; ++k)
@@ -68,21 +111,32 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
     for (int k = 0; k < n; ++k) r = std::min(r, scan.range[(first + k) % scan.count]);
     return r;
   };
-  const double ahead = std::min(cone_reading(out.steer), cone_reading(0.0));
+  const double ahead = m.corridor ? std::min(corridor_free(out.steer), corridor_free(0.0))
+                                  : std::min(cone_reading(out.steer), cone_reading(0.0));
   double v = std::min(p.max_speed, m.speed_gain * std::max(0.0, ahead - p.radius));
   v = std::min(v, m.target_gain * std::max(0.0, in.stop_range));
   // ... and no faster than it can still brake in: v^2 = 2 a s, planned at 3/4
   // of max_accel since the speed trails its command by a control period.
   // With the linear law alone, at 3 m/s it reached the stop distance still
   // doing 2 m/s and coasted 0.3 to 1 m past it.
-  v = std::min(v, std::sqrt(1.5 * p.max_accel * std::max(0.0, in.stop_range)));
+  v = std::min(v, std::sqrt(2 * m.brake_fraction * p.max_accel * std::max(0.0, in.stop_range)));
   v = std::min(v, in.speed_cap);
+  if (m.vergence_fraction > 0 && in.target_range < 1e8) {
+    // At the range it would reach braking from the current speed, so the
+    // limit is met in time (the braking law plans at brake_fraction too).
+    const double a_b = m.brake_fraction * p.max_accel;
+    const double hb = p.stereo_baseline / 2;
+    const double r = std::max(in.target_range - in.stop_range, in.target_range - in.speed * in.speed / (2 * a_b));
+    const double w = std::min(p.camera_left.max_velocity, p.camera_right.max_velocity);
+    v = std::min(v, m.vergence_fraction * w * (r * r + hb * hb) / hb);
+  }
   // The base turns slowly (30 deg/s): hold speed back while the heading is far off.
-  v *= std::max(0.0, std::cos(std::min(std::abs(out.steer), kPi / 2)));
+  const double k = m.turn_slowdown;
+  v *= std::max(0.0, 1 - k + k * std::cos(std::min(std::abs(out.steer), kPi / 2)));
   // Creep the last centimetres, but never into what is ahead: the floor
   // ignored the sonar, so a robot turning in a pocket crept forward at
   // min_speed into the wall in front (0.1 m kept for reading noise).
-  const double room = cone_reading(0.0) - p.radius - 0.1;
+  const double room = (m.corridor ? corridor_free(0.0) : cone_reading(0.0)) - p.radius - 0.1;
   if (in.stop_range > 0.02) v = std::max(v, std::min(m.min_speed, m.speed_gain * std::max(0.0, room)));
   out.speed = std::max(0.0, v);
   return out;

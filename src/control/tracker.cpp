@@ -8,12 +8,14 @@
 namespace deixis::control {
 
 void Tracker::cue(double bearing, double tracking_range) {
-  est_ = {true, wrap_pi(bearing), tracking_range, 0.0};
+  est_ = {true, wrap_pi(bearing), tracking_range, 0.0, false, 0.0};
   seen_once_ = false;
+  n_ranges_ = 0;
 }
 
 TrackerOutput Tracker::update(const robot::RobotProfile& p, const HeadAngles& now, const sensors::ImageObservation& left,
-                              const sensors::ImageObservation& right, double base_turned, double dt) {
+                              const sensors::ImageObservation& right, double base_turned, double dt,
+                              double moved) {
   TrackerOutput out;
   // Whatever is not seen is carried by proprioception: the base turned under it.
   est_.bearing = wrap_pi(est_.bearing - base_turned);
@@ -50,13 +52,29 @@ TrackerOutput Tracker::update(const robot::RobotProfile& p, const HeadAngles& no
     est_.unseen_for = 0;
     est_.valid = true;
     seen_once_ = true;
+    const bool centred = std::abs(left.offset) <= p.tracker.converged && std::abs(right.offset) <= p.tracker.converged;
+    if (converged && centred) {
+      const double expect = last_range_ - moved;
+      const bool agrees = n_ranges_ > 0 && std::abs(range - expect) <= p.tracker.range_tolerance * std::max(range, expect);
+      n_ranges_ = agrees ? std::min(n_ranges_ + 1, robot::kMaxRangeFrames) : 1;
+      last_range_ = range;
+      est_.range_confirmed = n_ranges_ >= std::clamp(p.tracker.range_frames, 1, robot::kMaxRangeFrames);
+      est_.confirmed_range = range;
+    } else {
+      n_ranges_ = 0;
+      est_.range_confirmed = false;
+    }
   } else if (left.seen || right.seen) {
     // One image: the direction that camera gazes in, range held.
     est_.bearing = wrap_pi(now.head + (left.seen ? now.cam_left : now.cam_right));
     est_.unseen_for = 0;
     seen_once_ = true;
+    n_ranges_ = 0;
+    est_.range_confirmed = false;
   } else {
     est_.unseen_for += dt;
+    n_ranges_ = 0;
+    est_.range_confirmed = false;
   }
   // Cameras centre the target in their images; unseen, they gaze at the estimate.
   const double gaze_rel = wrap_pi(est_.bearing - now.head);

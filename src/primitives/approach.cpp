@@ -12,7 +12,9 @@ Guidance Approach::guide(const Params& p, const Percept& in, Memory&) const {
   g.goal_bearing = in.target.bearing;
   g.target_range = in.target.range;
   g.stop_range = in.target.range - p.stop_distance;
-  g.done = in.target.range <= p.stop_distance + 0.05;
+  // Stop only on a range the cameras agree on over several converged frames
+  // (one frame of a still-turning pair can triangulate to 0.02 m).
+  g.done = in.target.range_confirmed && in.target.confirmed_range <= p.stop_distance + 0.05;
   return g;
 }
 

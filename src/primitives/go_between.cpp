@@ -18,7 +18,9 @@ Guidance GoBetween::guide(const Params& p, const Percept& in, Memory& mem) const
   g.target_range = 1e9;  // the jambs are obstacles-adjacent: keep the full blocking rule
   g.stop_range = in.target.range + p.overshoot;
   // Through the gap once the midpoint is close or behind; then straight on.
-  if (mem.phase == 0 && (in.target.range < 0.4 || std::abs(in.target.bearing) > kPi / 2)) {
+  // "Close" needs a confirmed range, as approach's stop does.
+  const bool close = in.target.range_confirmed && in.target.confirmed_range < 0.4;
+  if (mem.phase == 0 && (close || std::abs(in.target.bearing) > kPi / 2)) {
     mem.phase = 1;
     mem.mark = in.travelled;
   }

@@ -18,6 +18,12 @@ RobotProfile crisman1993() {
   p.camera_right = {50.0, deg2rad(90), deg2rad(-90), deg2rad(90)};
   p.head_pan = {10.0, deg2rad(60), deg2rad(-150), deg2rad(150)};
   p.base = {5.0, deg2rad(30), -1e9, 1e9};
+  // Kept equal to catalog/robots/crisman1993.yaml (docs/paper-reproduction.md).
+  p.max_accel = 6.0;
+  p.mediator.lookahead = 0.25;
+  p.mediator.side_distance = 0.3;
+  p.mediator.target_gain = 6.0;
+  p.mediator.corridor = 1;
   return p;
 }
 
@@ -68,6 +74,12 @@ std::vector<Entry> make_entries() {
   add("mediator.steering_step_deg", "deg", "steering resolution", [](RobotProfile& p) -> double& { return p.mediator.steering_step; }, D, 1, 180);
   add("mediator.min_speed", "m/s", "creeping speed", [](RobotProfile& p) -> double& { return p.mediator.min_speed; }, 1, 0, 100);
   add("mediator.target_gain", "1/s", "speed per metre to the stop distance", [](RobotProfile& p) -> double& { return p.mediator.target_gain; }, 1, 1e-3, 1e3);
+  add("mediator.brake_fraction", "", "fraction of max_accel the braking law plans with", [](RobotProfile& p) -> double& { return p.mediator.brake_fraction; }, 1, 1e-3, 1);
+  add("mediator.turn_slowdown", "", "0..1: weight of the cos(steering angle) slow-down", [](RobotProfile& p) -> double& { return p.mediator.turn_slowdown; }, 1, 0, 1);
+  add("mediator.corridor_margin_m", "m", "corridor half-width beyond the radius", [](RobotProfile& p) -> double& { return p.mediator.corridor_margin; }, 1, 0, 100);
+  add("mediator.vergence_fraction", "", "fraction of the cameras' velocity limit the closing speed may ask of vergence", [](RobotProfile& p) -> double& { return p.mediator.vergence_fraction; }, 1, 0, 10);
+  add("tracker.range_tolerance", "", "relative spread of the ranges a stop needs", [](RobotProfile& p) -> double& { return p.tracker.range_tolerance; }, 1, 0, 10);
+  add("tracker.converged_deg", "deg", "image offset within which the cameras count as converged", [](RobotProfile& p) -> double& { return p.tracker.converged; }, D, 1e-3, 90);
   return e;
 }
 
@@ -92,13 +104,17 @@ const std::vector<ParamInfo>& params() {
     out.push_back({"substeps", "", "integration sub-steps per control period (integer)"});
     out.push_back({"camera.pixels", "px", "horizontal resolution (integer)"});
     out.push_back({"sonar.count", "", "number of sonar sensors (integer)"});
+    out.push_back({"mediator.corridor", "", "1: block only echoes that can lie in the corridor, 0: any echo in the cone (integer)"});
+    out.push_back({"tracker.servo_coupling", "", "1: servos coupled at the sub-step rate, 0: desired angles held per period (integer)"});
+    out.push_back({"tracker.range_frames", "", "consecutive converged frames a stopping range must agree over (integer)"});
     return out;
   }();
   return v;
 }
 
 bool has_param(const std::string& path) {
-  return find(path) != nullptr || path == "substeps" || path == "camera.pixels" || path == "sonar.count";
+  return find(path) != nullptr || path == "substeps" || path == "camera.pixels" || path == "sonar.count" ||
+         path == "tracker.servo_coupling" || path == "tracker.range_frames" || path == "mediator.corridor";
 }
 
 void set_param(RobotProfile& p, const std::string& path, double value) {
@@ -108,9 +124,12 @@ void set_param(RobotProfile& p, const std::string& path, double value) {
       throw std::invalid_argument(fmt::format("robot.{}: must be a whole number in [{}, {}], got {}", path, lo, hi, value));
     field = static_cast<int>(value);
   };
-  if (path == "substeps") return set_int(p.substeps, 1, 1000);
+  if (path == "substeps") return set_int(p.substeps, 1, kMaxSubsteps);
   if (path == "camera.pixels") return set_int(p.camera.pixels, 2, 100000);
   if (path == "sonar.count") return set_int(p.sonar.count, 1, 64);
+  if (path == "tracker.servo_coupling") return set_int(p.tracker.servo_coupling, 0, 1);
+  if (path == "mediator.corridor") return set_int(p.mediator.corridor, 0, 1);
+  if (path == "tracker.range_frames") return set_int(p.tracker.range_frames, 1, kMaxRangeFrames);
   const Entry* e = find(path);
   if (!e) throw std::invalid_argument(fmt::format("unknown robot parameter 'robot.{}'", path));
   if (value < e->lo || value > e->hi)
@@ -122,6 +141,9 @@ double get_param(const RobotProfile& p, const std::string& path) {
   if (path == "substeps") return p.substeps;
   if (path == "camera.pixels") return p.camera.pixels;
   if (path == "sonar.count") return p.sonar.count;
+  if (path == "tracker.servo_coupling") return p.tracker.servo_coupling;
+  if (path == "mediator.corridor") return p.mediator.corridor;
+  if (path == "tracker.range_frames") return p.tracker.range_frames;
   const Entry* e = find(path);
   if (!e) throw std::invalid_argument(fmt::format("unknown robot parameter 'robot.{}'", path));
   RobotProfile copy = p;

@@ -42,7 +42,33 @@ struct Mediator {
   double steering_step = deg2rad(30); // rad, the paper's 30 degree sonar resolution
   double min_speed = 0.05;       // m/s, creeping speed when turning hard or close to walls
   double target_gain = 2.0;      // 1/s: speed <= gain * (target range - stop distance)
+  double brake_fraction = 0.75;  // of max_accel planned for braking: speed <= sqrt(2 * fraction * max_accel * distance left)
+  double turn_slowdown = 1.0;    // 0..1: speed scaled by (1 - k + k cos(steering angle)) while the base turns
+  // 0: a direction is blocked by any close reading in a cone containing it
+  // (the earlier rule); 1: only by an echo that can lie in the robot's
+  // corridor along it (each echo placed in its cone, or the half of it a
+  // neighbouring sensor does not share when that one reads farther).
+  int corridor = 0;
+  double corridor_margin = 0.1;  // m: the corridor's half-width is radius + this
+  // Close no faster than the cameras can verge: the vergence angle
+  // atan(b/2 / r) turns at v (b/2) / (r^2 + b^2/4), held to this fraction
+  // of the cameras' velocity limit (0: no limit). Matters within about 0.5 m.
+  double vergence_fraction = 0.3;
 };
+
+// How the head's joints are coupled and when a stereo range is trusted (ours; docs/robot-model.md).
+struct TrackerConfig {
+  // 1: the servos run at the sub-step rate on the encoders of the joint
+  // below (head on the camera pans, base on the head pan) and the cameras
+  // hold their world gaze between frames; 0: every desired angle is held
+  // for the whole control period (the earlier model).
+  int servo_coupling = 1;
+  int range_frames = 3;           // consecutive converged frames a range must agree over before a stop
+  double range_tolerance = 0.05;  // relative spread allowed among those frames
+  double converged = deg2rad(1.0);// rad: both images within this of centre count as converged
+};
+constexpr int kMaxRangeFrames = 32;  // the tracker's range history (profile bound of tracker.range_frames)
+constexpr int kMaxSubsteps = 1000;   // profile bound of substeps
 
 struct RobotProfile {
   std::string name = "robot";
@@ -62,6 +88,7 @@ struct RobotProfile {
   double lost_timeout = 1.0;        // s, target out of sight longer than this: the primitive fails
   Sonar sonar;
   Mediator mediator;
+  TrackerConfig tracker;
 };
 
 // The paper's values (Crisman 1993), for tests and as the loader's defaults.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -159,12 +160,34 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
     tracker.cue(wrap_pi(std::atan2(tp.y() - s.y, tp.x() - s.x) - s.heading), P.tracking_range);
   }
   double prev_heading = s.heading;
-  double travelled = 0, t_cmd = 0;
+  double travelled = 0, t_cmd = 0, prev_travelled = 0;
   bool braking = false, seen_once = false;
   int prefer_side = 0;
   double anchor_x = s.x, anchor_y = s.y, anchor_t = 0;
   sensors::SonarScan scan;
   geo::LocalWalls near_walls;  // the sonar's walls, refreshed as the robot moves
+  // Sub-step positions for the collision refinement: sized by the profile's
+  // substeps (a fixed 64 once silently dropped sub-steps past 63).
+  std::vector<double> sub_x(nsub + 1), sub_y(nsub + 1);
+  const bool coupled = P.tracker.servo_coupling != 0;
+  double v_des = 0;
+  // The base joint and the translation over sub-step k toward heading `want`.
+  auto substep_base = [&](RobotState& st, double want, int k) {
+    robot::JointState base{st.heading, st.heading_rate};
+    const double th_before = st.heading;
+    base_joint.step(base, want);
+    st.heading = base.angle;
+    st.heading_rate = base.velocity;
+    const double dv = std::clamp(v_des - st.speed, -P.max_accel * h, P.max_accel * h);
+    const double v_mid = st.speed + 0.5 * dv;
+    st.speed += dv;
+    const double th_mid = 0.5 * (th_before + st.heading);
+    st.x += v_mid * std::cos(th_mid) * h;
+    st.y += v_mid * std::sin(th_mid) * h;
+    travelled += std::abs(v_mid) * h;
+    sub_x[k + 1] = st.x;
+    sub_y[k + 1] = st.y;
+  };
   constexpr double kClearCap = 0.5;  // m: clearance is measured exactly below this gap
   constexpr double kStuckTime = 8.0; // s without moving 0.25 m
   const double acquire_grace = 2.0;  // s the head may take to find a cued target
@@ -192,8 +215,9 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
 
     // --- track
     const control::HeadAngles now{s.cam_left.angle, s.cam_right.angle, s.head.angle};
-    const auto tr = tracker.update(P, now, obs_l, obs_r, wrap_pi(s.heading - prev_heading), dt);
+    const auto tr = tracker.update(P, now, obs_l, obs_r, wrap_pi(s.heading - prev_heading), dt, travelled - prev_travelled);
     prev_heading = s.heading;
+    prev_travelled = travelled;
     seen_once = seen_once || obs_l.seen || obs_r.seen;
     if (tr.estimate.unseen_for > P.lost_timeout + (seen_once ? 0.0 : acquire_grace))
       return finish(Outcome::target_lost, fmt::format("lost sight of {} for {:.1f} s", to_string(cmd), tr.estimate.unseen_for));
@@ -202,7 +226,9 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
     const primitives::Percept percept{tr.estimate, travelled, t_cmd, s.speed};
     const auto g = prim.guide(entry.params, percept, mem);
     braking = braking || g.done;
-    double steer = 0, v_des = 0;
+    double steer = 0;
+    bool blocked = false;
+    v_des = 0;
     if (braking) {
       steer = 0;
       v_des = 0;
@@ -219,6 +245,7 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
       const auto mo = control::mediate(P, ring_, scan, mi);
       steer = mo.steer;
       v_des = mo.speed;
+      blocked = mo.blocked;
       if (mo.step != 0) prefer_side = mo.step > 0 ? 1 : -1;
       else prefer_side = 0;
     }
@@ -235,29 +262,35 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
 
     // --- act: joints and base over one control period
     const double heading_des = s.heading + steer;
-    const double x0 = s.x, y0 = s.y, th0 = s.heading;
-    double sub_x[64], sub_y[64];
-    const int ns = std::min(nsub, 63);
+    const double x0 = s.x, y0 = s.y, th0 = s.heading, head0 = s.head.angle;
+    // Coupled servos (tracker.servo_coupling): each reads the encoder of the
+    // joint below at the sub-step rate - the head the camera pans, the base
+    // the head pan (plus the mediator's avoidance offset) - and the cameras
+    // hold the world gaze the last images gave. This is the cascade whose
+    // rates' ordering decides smoothness (docs/stability.md).
+    const bool follow_head = coupled && !braking && !blocked;
+    const double steer_off = wrap_pi(steer - tr.estimate.bearing);
+    const int ns = nsub;
     sub_x[0] = s.x;
     sub_y[0] = s.y;
     for (int k = 0; k < ns; ++k) {
-      cam_l.step(s.cam_left, tr.desired.cam_left);
-      cam_r.step(s.cam_right, tr.desired.cam_right);
-      head.step(s.head, tr.desired.head);
-      robot::JointState base{s.heading, s.heading_rate};
-      const double th_before = s.heading;
-      base_joint.step(base, heading_des);
-      s.heading = base.angle;
-      s.heading_rate = base.velocity;
-      const double dv = std::clamp(v_des - s.speed, -P.max_accel * h, P.max_accel * h);
-      const double v_mid = s.speed + 0.5 * dv;
-      s.speed += dv;
-      const double th_mid = 0.5 * (th_before + s.heading);
-      s.x += v_mid * std::cos(th_mid) * h;
-      s.y += v_mid * std::sin(th_mid) * h;
-      travelled += std::abs(v_mid) * h;
-      sub_x[k + 1] = s.x;
-      sub_y[k + 1] = s.y;
+      if (coupled) {
+        const double turned = (s.head.angle - head0) + (s.heading - th0);
+        const double cl = std::clamp(tr.desired.cam_left - turned, P.camera_left.min, P.camera_left.max);
+        const double cr = std::clamp(tr.desired.cam_right - turned, P.camera_right.min, P.camera_right.max);
+        const double hd = std::clamp(s.head.angle + 0.5 * (s.cam_left.angle + s.cam_right.angle), P.head_pan.min,
+                                     P.head_pan.max);
+        const double bd = follow_head ? s.heading + wrap_pi(s.head.angle + steer_off) : heading_des;
+        cam_l.step(s.cam_left, cl);
+        cam_r.step(s.cam_right, cr);
+        head.step(s.head, hd);
+        substep_base(s, bd, k);
+      } else {
+        cam_l.step(s.cam_left, tr.desired.cam_left);
+        cam_r.step(s.cam_right, tr.desired.cam_right);
+        head.step(s.head, tr.desired.head);
+        substep_base(s, heading_des, k);
+      }
     }
     s.time += dt;
     t_cmd += dt;

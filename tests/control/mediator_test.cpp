@@ -13,7 +13,24 @@
 namespace deixis::control {
 namespace {
 
+// The cone rule and the speed laws at the values these tables were written
+// for (before the reproduction of issue 14 changed the profile's defaults);
+// the corridor rule, now the default, has its own tests below.
+robot::RobotProfile cone_rule_profile() {
+  auto p = robot::crisman1993();
+  p.mediator.corridor = 0;
+  p.max_accel = 2.0;
+  p.mediator.target_gain = 2.0;
+  p.mediator.speed_gain = 1.0;
+  p.mediator.lookahead = 1.0;
+  p.mediator.side_distance = 0.45;
+  return p;
+}
 struct Fixture {
+  robot::RobotProfile p = cone_rule_profile();
+  sensors::SonarRing ring{p.sonar};
+};
+struct CorridorFixture {
   robot::RobotProfile p = robot::crisman1993();
   sensors::SonarRing ring{p.sonar};
 };
@@ -168,6 +185,46 @@ TEST(Mediator, HardTurnsSlowDown) {
   EXPECT_GT(ahead, side);
   EXPECT_GT(side, back);
   EXPECT_LE(back, f.p.mediator.min_speed + 1e-12);
+}
+
+TEST(MediatorCorridor, TheDefault) { EXPECT_EQ(robot::crisman1993().mediator.corridor, 1); }
+
+TEST(MediatorCorridor, AnEchoInTheCorridorBlocksAndSlows) {
+  // One echo 0.7 m straight ahead (sensor 0; its neighbours read it too, so
+  // it may lie anywhere in their overlap): ahead is blocked, 30 deg is not
+  // when the corridor (radius + margin = 0.35 m) misses the echo's cone half.
+  CorridorFixture f;
+  const auto out = mediate(f.p, f.ring, pattern({-1, 0, 1}, 0.7), toward(0));
+  EXPECT_NE(out.step, 0);
+  EXPECT_FALSE(out.blocked);
+}
+
+TEST(MediatorCorridor, AnEchoBesideTheCorridorNeitherBlocksNorSlows) {
+  // Sensor 1 (15 deg) alone reads 1.5 m: both neighbours read farther, so
+  // the echo lies on its axis, 1.5 sin 15 = 0.39 m from the line ahead:
+  // outside the 0.35 m corridor. The cone rule slowed for it.
+  CorridorFixture f;
+  const auto out = mediate(f.p, f.ring, pattern({1}, 1.5), toward(0));
+  EXPECT_EQ(out.step, 0);
+  EXPECT_DOUBLE_EQ(out.speed, f.p.max_speed);
+  auto cone = f.p;
+  cone.mediator.corridor = 0;
+  cone.mediator.speed_gain = 1.0;  // 1.5 m ahead then caps the speed at 1.25 m/s
+  EXPECT_LT(mediate(cone, f.ring, pattern({1}, 1.5), toward(0)).speed, f.p.max_speed);
+}
+
+TEST(MediatorCorridor, ClosingSpeedHeldToTheCamerasVergence) {
+  // 0.2 m from the target, 0.05 m from the stop: no faster than lets
+  // the vergence angle atan(b/2 / r) turn at 0.3 x 90 deg/s.
+  CorridorFixture f;
+  MediatorInput in = toward(0);
+  in.target_range = 0.2;
+  in.stop_range = 0.15;
+  const double hb = f.p.stereo_baseline / 2, r = 0.2;  // at rest: no braking distance to look past
+  const double v = mediate(f.p, f.ring, pattern({}), in).speed;
+  EXPECT_LE(v, 0.3 * f.p.camera_left.max_velocity * (r * r + hb * hb) / hb + 1e-9);
+  f.p.mediator.vergence_fraction = 0;
+  EXPECT_GT(mediate(f.p, f.ring, pattern({}), in).speed, v);
 }
 
 }  // namespace

@@ -41,10 +41,12 @@ TEST(Outcomes, TargetLostBehindItsOwnWall) {
 
 TEST(Outcomes, StuckInAPocket) {
   // The mast is seen over a low U-shaped hedge: the robot drives into the
-  // pocket and, boxed in, makes no progress (the paper's U trap, section 4.6).
+  // pocket and never gets out (the paper's U trap, section 4.6). With the
+  // cone rule it sat boxed in (stuck); with the corridor rule it wanders in
+  // the pocket until the command's time-out. Either way: trapped, unhurt.
   const Scenario sc(kOutcomes);
   const auto r = sc.run("trap_mouth", "", "approach:mast", false);
-  EXPECT_EQ(r.outcome, sim::Outcome::stuck) << r.detail;
+  EXPECT_TRUE(r.outcome == sim::Outcome::stuck || r.outcome == sim::Outcome::timeout) << r.detail;
   EXPECT_GT(r.min_clearance_m, 0.0);  // stuck, not crashed
 }
 
@@ -96,11 +98,11 @@ TEST(Outcomes, CollisionWithAnObstacle) {
 }
 
 TEST(Outcomes, CollisionOnTheSweptDiscNotOnlyAtSamples) {
-  // 40 m/s and one sub-step: the robot jumps 1.9 m over the 5 cm curb in one
+  // 45 m/s and one sub-step: the robot jumps 4.5 m over the 5 cm curb in one
   // period. Neither the pose before nor after that period touches the curb;
   // the swept disc does.
   Overrides o = kReckless;
-  o.insert(o.end(), {{"robot.substeps", 1}, {"robot.max_speed", 40}, {"robot.max_accel", 1000}});
+  o.insert(o.end(), {{"robot.substeps", 1}, {"robot.max_speed", 45}, {"robot.max_accel", 1000}});
   const Scenario sc(kOutcomes, o);
   const auto r = sc.run("west", "", "approach:beacon", false);
   ASSERT_EQ(r.outcome, sim::Outcome::collision) << r.detail;

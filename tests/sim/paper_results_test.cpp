@@ -82,7 +82,7 @@ TEST(PaperStationaryTarget, CameraPansEqualAndOppositeAndVergeOnApproach) {
       // Vergence: each camera turns in by atan(b/2 / distance) for a target straight ahead of the head.
       const double v = (cr - cl) / 2, d = to_target(row);
       verge_err.push_back(std::abs(v - rad2deg(std::atan(half_b / d))));
-      if (d > 8) verge_far.push_back(v);
+      if (d > 7) verge_far.push_back(v);
       if (d < 1.5) verge_near.push_back(v);
       d_near = std::min(d_near, d);
     }

@@ -62,9 +62,9 @@ TEST(MotionMeasures, ReversalsWithHysteresis) {
 
 const Rates kPaper{50, 10, 5};
 const std::vector<Rates> kEqual{{5, 5, 5}, {10, 10, 10}, {20, 20, 20}, {50, 50, 50}};
-// Equal rates from 10/s up oscillate; at 5/s the loops take only 39% of
-// their error per frame and stay damped (docs/stability.md).
-const std::vector<Rates> kOscillating{{10, 10, 10}, {20, 20, 20}, {50, 50, 50}};
+// With the coupled servos (tracker.servo_coupling) every equal triple
+// oscillates, 5/5/5 included (docs/stability.md).
+const std::vector<Rates> kOscillating{{5, 5, 5}, {10, 10, 10}, {20, 20, 20}, {50, 50, 50}};
 
 void header() {
   std::printf("| scenario | rates: cameras, head, base (1/s) | outcome | head-pan reversals | head-pan TV (deg) | "
@@ -80,7 +80,10 @@ void check_ordering(const Case& c) {
   for (const auto& r : kOscillating) {
     SCOPED_TRACE(r.name());
     const auto eq = measure(c, r);
-    EXPECT_EQ(eq.result.outcome, sim::Outcome::reached) << eq.result.detail;
+    // No collision, no loss; an oscillating head never holds the converged
+    // range a stop needs, so most equal-rate runs end stuck at the target.
+    EXPECT_NE(eq.result.outcome, sim::Outcome::collision) << eq.result.detail;
+    EXPECT_NE(eq.result.outcome, sim::Outcome::target_lost) << eq.result.detail;
     // Oscillation: the head pan and the heading swing back and forth (each
     // reversal a swing of more than 0.5 deg), and they travel further.
     EXPECT_GE(eq.s.head_reversals, paper.s.head_reversals + 5);
@@ -113,11 +116,11 @@ TEST(Stability, PaperOrderingIsSmooth) {
   EXPECT_LE(m.s.heading_reversals, 1);
 }
 
-TEST(Stability, SwervingDominatesTheObstructedApproach) {
-  // Documented, not a finding: on Figure 6's own run the mediator's 30 deg
-  // steering steps and the base's 30 deg/s limit shape the motion; the joints
-  // spend it at their velocity limits, so the rates barely matter. Only the
-  // outcome and the table row are checked.
+TEST(Stability, TheFigure6Run) {
+  // Figure 6's own run: its low crates stand beside the line, so the joints
+  // alone shape the motion here too. The grid of rate triples on this run,
+  // with its verdicts, is tests/paper (docs/paper-reproduction.md); here only
+  // the outcome and the table rows.
   header();
   const Case c{"environments/crisman1993_open_field.yaml", "origin", "approach:target"};
   EXPECT_EQ(measure(c, kPaper).result.outcome, sim::Outcome::reached);
