@@ -7,18 +7,24 @@
 name: crisman1993_open_field
 description: >-
   Open field, 30 x 24 m, around the paper's first experiment: start at the
-  origin heading +x, stationary target at (10, 7), two obstacles near the
+  origin heading +x, stationary target at (10, 7), two low obstacles near the
   straight line to it; plus a hedge that hides a marker and more markers.
 boundary: [[-8, -10], [22, -10], [22, 14], [-8, 14]]
 obstacles:
-  # The paper's two obstacles. A corner of each lies 0.17 m from the line
-  # y = 0.7 x from the origin to the target: the target stays in sight, but the
-  # robot (radius 0.25 m) must swerve, passing obstacle_1 on its left side and
-  # obstacle_2 on its right.
+  # The paper's two obstacles, "placed close to the straight line path":
+  # low crates (they block the robot, not the view; the paper's simulation is
+  # 2-D and its target stays in sight). obstacle_1 lies left of the line
+  # y = 0.7 x (its nearest corner 0.6 m from it, 4.5 m along), obstacle_2
+  # right of it (0.95 m, 8 m along). Until the reproduction (issue 14) they
+  # stood 0.17 m from the line and hid the target: the robot had to swerve
+  # by 30 degree steps, so the head could not return to zero as in the
+  # paper's Figure 5 (docs/paper-reproduction.md).
   - id: obstacle_1
-    polygon: [[3.3, 0.9], [4.7, 0.9], [4.7, 2.1], [3.3, 2.1]]
+    polygon: [[1.942, 3.072], [3.342, 3.072], [3.342, 4.272], [1.942, 4.272]]
+    occludes: false
   - id: obstacle_2
-    polygon: [[6.2, 5.53], [7.6, 5.53], [7.6, 6.9], [6.2, 6.9]]
+    polygon: [[7.099, 2.609], [8.499, 2.609], [8.499, 3.809], [7.099, 3.809]]
+    occludes: false
   # A 7 m hedge south-east of the origin; its marker faces east (away from the origin).
   - id: hedge
     polygon: [[13.0, -8.0], [13.6, -8.0], [13.6, -1.0], [13.0, -1.0]]
@@ -74,11 +80,10 @@ starts:
     at: [-6, 12]
     heading: -45
 goals:
-  # Easy: one approach of the target from the origin stops here. Centred 0.9 m
-  # short of the target, between the straight line (9.18, 6.43) and where the
-  # robot arrives after swerving below obstacle_2 (about (10.1, 6.0)).
+  # Easy: one approach of the target from the origin stops here, about 1 m
+  # short of the target on the straight line ((9.18, 6.43)).
   - id: at_target
-    at: [9.55, 6.2]
+    at: [9.2, 6.45]
     radius: 0.75
   # Easy from the origin: within 1.25 m of the flag, from any side.
   - id: red_flag
