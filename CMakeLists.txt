@@ -97,10 +97,11 @@ deixis_module(store DEPS deixis_common nlohmann_json::nlohmann_json PRIVATE_DEPS
 deixis_module(run DEPS deixis_load deixis_store TBB::tbb)
 deixis_module(perf DEPS deixis_run)
 deixis_module(report DEPS deixis_store deixis_load deixis_render nlohmann_json::nlohmann_json)
+deixis_module(paper DEPS deixis_load deixis_render)  # the paper's claims, reproduced (docs/paper-reproduction.md)
 include(src/report/assets.cmake)  # the HTML report's embedded scripts (web/)
 
 add_library(deixis_core INTERFACE)
-target_link_libraries(deixis_core INTERFACE deixis_report deixis_run deixis_perf)
+target_link_libraries(deixis_core INTERFACE deixis_report deixis_run deixis_perf deixis_paper)
 
 add_subdirectory(app)
 

@@ -15,7 +15,7 @@ obstacles:
   # low crates (they block the robot, not the view; the paper's simulation is
   # 2-D and its target stays in sight). obstacle_1 lies left of the line
   # y = 0.7 x (its nearest corner 0.6 m from it, 4.5 m along), obstacle_2
-  # right of it (0.95 m, 8 m along). Until the reproduction (issue 14) they
+  # right of it (1.05 m, 8 m along). Until the reproduction (issue 14) they
   # stood 0.17 m from the line and hid the target: the robot had to swerve
   # by 30 degree steps, so the head could not return to zero as in the
   # paper's Figure 5 (docs/paper-reproduction.md).
@@ -23,7 +23,7 @@ obstacles:
     polygon: [[1.942, 3.072], [3.342, 3.072], [3.342, 4.272], [1.942, 4.272]]
     occludes: false
   - id: obstacle_2
-    polygon: [[7.099, 2.609], [8.499, 2.609], [8.499, 3.809], [7.099, 3.809]]
+    polygon: [[7.156, 2.528], [8.556, 2.528], [8.556, 3.728], [7.156, 3.728]]
     occludes: false
   # A 7 m hedge south-east of the origin; its marker faces east (away from the origin).
   - id: hedge
