@@ -56,7 +56,7 @@ constexpr double kBand = 0.5;  // deg, reversal hysteresis (docs/stability.md)
 
 }  // namespace
 
-std::string figure6_field_yaml(const std::string& name, const std::vector<Crate>& crates) {
+std::string figure6_field_yaml(const std::string& name, const std::vector<Crate>& crates, bool occludes) {
   const double L = std::hypot(kTargetX, kTargetY), ux = kTargetX / L, uy = kTargetY / L, nx = -uy, ny = ux;
   std::string s = fmt::format(
       "# Generated (src/paper/reproduce.cpp): the paper's Figure 6 kind of field.\nname: {}\n"
@@ -69,8 +69,8 @@ std::string figure6_field_yaml(const std::string& name, const std::vector<Crate>
     const double px = c.along * ux + c.side * c.offset * nx, py = c.along * uy + c.side * c.offset * ny;
     const double x0 = c.side > 0 ? px - w : px, y0 = c.side > 0 ? py : py - h;
     s += fmt::format("  - id: crate_{}\n    polygon: [[{:.3f}, {:.3f}], [{:.3f}, {:.3f}], [{:.3f}, {:.3f}], [{:.3f}, {:.3f}]]\n"
-                     "    occludes: false\n",
-                     ++i, x0, y0, x0 + w, y0, x0 + w, y0 + h, x0, y0 + h);
+                     "    occludes: {}\n",
+                     ++i, x0, y0, x0 + w, y0, x0 + w, y0 + h, x0, y0 + h, occludes ? "true" : "false");
   }
   s += "landmarks:\n  - id: target\n    at: [10, 7]\nstarts:\n  - id: origin\n    at: [0, 0]\n    heading: 0\n"
        "goals:\n  - id: at_target\n    at: [10, 7]\n    radius: 1.5\n";
@@ -119,11 +119,12 @@ struct Episode {
 };
 
 Episode run(const Ctx& c, const Field& f, const std::string& commands, const Overrides& ov, bool noise,
-            std::uint64_t seed, bool corners = false) {
+            std::uint64_t seed, bool corners = false, bool damped = false) {
   auto robot = c.robot;
   auto cat = c.catalog;
   for (const auto& [k, v] : ov) experiment::apply_override(robot, cat, k, v);
   if (corners) robot.sonar.model = robot::SonarModel::corners;
+  if (damped) robot.joint_model = robot::JointModel::critically_damped;
   const sim::Simulator sim(*f.world, robot, cat);
   std::string err;
   const auto cmds = sim::parse_commands(commands, &err);
@@ -559,6 +560,86 @@ Report reproduce(const Options& opt) {
     rep.figures.push_back({"stability_head", "Head pan for three rate triples", "", "",
                            line_chart("Head pan: ordered 50/10/5 vs equal 20/20/20 vs 10/50/5", "time (s)", "head pan (deg)", ss)});
   }
+
+  // ---------------------------------------------------------------- readings and additions
+  if (opt.variants) {
+    const Field moving = field_from_file(c, "environments/crisman1993_moving_target.yaml");
+    // The bundled Figure 6 field's crates, occluding; and the field as it was before (0.17 m, occluding).
+    const Field occluding = field_from_text(
+        "open_field_occluding", figure6_field_yaml("open_field_occluding", {{4.5, 0.6, 1}, {8.0, 1.05, -1}}, true));
+    const Field old_field = field_from_text("open_field_before", R"(name: open_field_before
+boundary: [[-8, -10], [22, -10], [22, 14], [-8, 14]]
+obstacles:
+  - {id: obstacle_1, polygon: [[3.3, 0.9], [4.7, 0.9], [4.7, 2.1], [3.3, 2.1]]}
+  - {id: obstacle_2, polygon: [[6.2, 5.53], [7.6, 5.53], [7.6, 6.9], [6.2, 6.9]]}
+landmarks: [{id: target, at: [10, 7]}]
+starts: [{id: origin, at: [0, 0], heading: 0}]
+goals: []
+)");
+    struct V {
+      std::string name, what;
+      Overrides ov;
+      bool damped = false;
+      const Field* field6 = nullptr;
+    };
+    const Overrides earlier{{"robot.tracker.servo_coupling", 0},      {"robot.tracker.range_frames", 1},
+                            {"robot.tracker.converged_deg", 90},      {"robot.max_accel", 2},
+                            {"robot.mediator.target_gain", 2},        {"robot.mediator.lookahead_s", 1},
+                            {"robot.mediator.side_distance_m", 0.45}, {"robot.mediator.corridor", 0},
+                            {"robot.mediator.vergence_fraction", 0}};
+    const std::vector<V> vs = {
+        {"the bundled profile", "as published", {}},
+        {"joint_model first_order -> critically_damped", "paper: \"second-order, critically damped\" (its formula is first order)", {}, true},
+        {"rates read as time constants tau: 1/50, 1/10, 1/5", "paper: exp(-t/tau) with tau = 50, 10, 5",
+         {{"robot.joints.camera_left.rate", 0.02}, {"robot.joints.camera_right.rate", 0.02},
+          {"robot.joints.head_pan.rate", 0.1}, {"robot.joints.base.rate", 0.2}}},
+        {"tracker.servo_coupling 1 -> 0", "ours: servos at the sub-step rate (0: desired angles held per period)",
+         {{"robot.tracker.servo_coupling", 0}}},
+        {"tracker.range_frames 3 -> 1, converged_deg 1 -> 90", "ours: stop only on a confirmed range (issue 13)",
+         {{"robot.tracker.range_frames", 1}, {"robot.tracker.converged_deg", 90}}},
+        {"max_accel 6 -> 2 m/s^2", "ours: the paper limits acceleration, value not given", {{"robot.max_accel", 2}}},
+        {"mediator.target_gain 6 -> 2 1/s", "ours: slows into the stop distance", {{"robot.mediator.target_gain", 2}}},
+        {"mediator.brake_fraction 0.75 -> 0.25", "ours: braking law v <= sqrt(2 f a s)", {{"robot.mediator.brake_fraction", 0.25}}},
+        {"mediator.turn_slowdown 1 -> 0", "ours: speed x cos(steering angle)", {{"robot.mediator.turn_slowdown", 0}}},
+        {"mediator.corridor 1 -> 0", "ours: only echoes that can lie in the corridor block", {{"robot.mediator.corridor", 0}}},
+        {"mediator.lookahead_s 0.25 -> 1", "ours: blocking distance grows with speed", {{"robot.mediator.lookahead_s", 1}}},
+        {"mediator.side_distance_m 0.3 -> 0.45", "ours: room for the body", {{"robot.mediator.side_distance_m", 0.45}}},
+        {"mediator.vergence_fraction 0.3 -> 0", "ours: close no faster than the cameras verge",
+         {{"robot.mediator.vergence_fraction", 0}}},
+        {"tracking_range 15 -> 12 m", "ours: the target starts 12.2 m away", {{"robot.tracking_range", 12}}},
+        {"crates occlude (occludes: true)", "ours: obstacles block sight unless low", {}, false, &occluding},
+        {"the model before issue 14", "every value this issue changed set back, on the bundled field", earlier},
+        {"the model and the field before", "before issue 14: obstacles 0.17 m from the line, occluding", earlier, false,
+         &old_field},
+    };
+    const double d60 = c.robot.stereo_baseline / 2 / std::tan(deg2rad(60));
+    for (const auto& v : vs) {
+      Variant out{v.name, v.what};
+      const auto e6 = run(c, v.field6 ? *v.field6 : fields6.front(), "approach:target", v.ov, false, 1, false, v.damped);
+      const auto m6 = measure6(e6);
+      out.outcome6 = m6.outcome;
+      out.time6 = m6.time;
+      out.mean_sum6 = m6.mean_sum;
+      out.head_late6 = m6.head_late;
+      Overrides to_target = v.ov;
+      to_target.emplace_back("primitives.approach.stop_distance_m", 0.05);
+      const auto e4 = run(c, fields6.front(), "approach:target", to_target, false, 1, false, v.damped);
+      for (const auto& row : e4.r.trace)
+        if (std::hypot(row.x - row.target_x, row.y - row.target_y) <= d60) {
+          out.verged = 0.5 * (std::abs(rad2deg(row.cam_left)) + std::abs(rad2deg(row.cam_right)));
+          break;
+        }
+      const auto e7 = run(c, moving, "approach:target", v.ov, false, 1, false, v.damped);
+      const auto* target = moving.world->env().find_landmark("target");
+      out.closest7 = 1e9;
+      for (const auto& row : e7.r.trace) {
+        if ((world::landmark_position(*target, row.t) - world::landmark_position(*target, row.t + 0.1)).norm() < 1e-6) continue;
+        out.closest7 = std::min(out.closest7, std::hypot(row.x - row.target_x, row.y - row.target_y));
+      }
+      out.outcome7 = std::string(sim::to_string(e7.r.outcome));
+      rep.variants.push_back(std::move(out));
+    }
+  }
   return rep;
 }
 
@@ -590,6 +671,19 @@ std::string markdown(const Report& r) {
       s += fmt::format("| {:g}, {:g}, {:g} | {} | {} | {} | {:.1f} | {} | {:.1f} | {:.1f} | {:.2f} |\n", g.cameras, g.head,
                        g.base, g.kind, g.outcome, g.head_reversals, g.head_tv_deg, g.heading_reversals, g.heading_tv_deg,
                        g.time_s, g.path_m);
+  }
+  if (!r.variants.empty()) {
+    s += "\n## Readings and additions, one at a time\n\n"
+         "Each row sets one reading of the paper or one of the project's additions the other way (noise off).\n"
+         "Figure 6: the bundled field; verged: the pans' mean magnitude when the run to the target (stop\n"
+         "distance 0.05 m) first comes within 0.087 m (the paper: 60 deg); Figure 7: the closest approach\n"
+         "to the target while it moves.\n\n"
+         "| setting | what | Fig. 6 outcome | Fig. 6 time (s) | mean \\|L + R\\| (deg) | head after 1.5 s, max (deg) | "
+         "verged (deg) | Fig. 7 closest (m) | Fig. 7 outcome |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& v : r.variants)
+      s += fmt::format("| {} | {} | {} | {:.1f} | {} | {:.1f} | {} | {:.2f} | {} |\n", esc(v.name), esc(v.what), v.outcome6,
+                       v.time6, v.mean_sum6 > 1e8 ? std::string("-") : fmt::format("{:.2f}", v.mean_sum6), v.head_late6,
+                       v.verged > 0 ? fmt::format("{:.1f}", v.verged) : std::string("never"), v.closest7, v.outcome7);
   }
   s += "\n## Figures\n\n";
   for (const auto& f : r.figures) s += fmt::format("![{}](figures/{}.svg)\n\n", f.title, f.id);

@@ -20,7 +20,7 @@ struct Crate {
   double offset = 0.7; // m from the line to that corner
   int side = 1;        // +1 left of the line (north-west), -1 right
 };
-std::string figure6_field_yaml(const std::string& name, const std::vector<Crate>& crates);
+std::string figure6_field_yaml(const std::string& name, const std::vector<Crate>& crates, bool occludes = false);
 // A Figure 7 field: an open field whose target moves by `motion_yaml` (the
 // environment format's `motion:` map, flow style) from `at`.
 std::string moving_field_yaml(const std::string& name, double at_x, double at_y, const std::string& motion_yaml);
@@ -31,6 +31,7 @@ struct Options {
   // Extra fields (name, YAML text) on which the Figure 6 and Figure 7 claims must hold too.
   std::vector<std::pair<std::string, std::string>> figure6_fields, figure7_fields;
   bool stability_grid = true;
+  bool variants = true;  // the readings and additions table
 };
 
 struct Claim {
@@ -61,9 +62,22 @@ struct Figure {
   std::string id, title, x_label, y_label, svg;  // svg: self-contained drawing
 };
 
+// One reading of the paper or one of the project's additions, set the other
+// way, with the numbers the claims measure (Figure 6, 4 and 7 runs, noise off).
+struct Variant {
+  std::string name;      // e.g. "max_accel 6 -> 2 m/s^2"
+  std::string what;      // what it is: the paper's reading or our addition
+  std::string outcome6;  // Figure 6 run
+  double time6 = 0, mean_sum6 = 0, head_late6 = 0;  // s, deg, deg
+  double verged = 0;     // deg, mean |pan| when first within 0.087 m on the run to the target (0: never)
+  double closest7 = 0;   // m, closest to the moving target while it moves
+  std::string outcome7;
+};
+
 struct Report {
   std::vector<Claim> claims;
   std::vector<GridRow> grid;
+  std::vector<Variant> variants;
   std::vector<Figure> figures;
   std::vector<std::string> notes;
   bool all_hold() const;
