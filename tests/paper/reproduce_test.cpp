@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "load/robot_file.hpp"
 #include "paper/reproduce.hpp"
 #include "support/test_paths.hpp"
 
@@ -89,6 +90,19 @@ TEST(PaperReproduction, OnFieldsGeneratedHere) {
     SCOPED_TRACE(c.id + ": " + c.measured);
     EXPECT_TRUE(c.holds);
   }
+}
+
+TEST(PaperReproduction, TheCornerSonarProfileKeepsInStep) {
+  // experiments/paper/corner_sonar.yaml runs catalog/robots/crisman1993_corners.yaml:
+  // the bundled profile but for the sonar model.
+  const auto a = load::load_robot(test::source_path("catalog/robots/crisman1993.yaml"));
+  const auto b = load::load_robot(test::source_path("catalog/robots/crisman1993_corners.yaml"));
+  EXPECT_EQ(b.sonar.model, robot::SonarModel::corners);
+  for (const auto& p : robot::params()) {
+    SCOPED_TRACE(p.path);
+    EXPECT_EQ(robot::get_param(a, p.path), robot::get_param(b, p.path));
+  }
+  EXPECT_EQ(a.joint_model, b.joint_model);
 }
 
 TEST(PaperReproduction, GeneratedFieldsAreValid) {
