@@ -1,7 +1,7 @@
 // The paper's results (Crisman 1993, section 4.5) on the bundled scenarios,
 // with the bundled robot profile and primitive catalog. Measured numbers are
-// printed (and kept in docs/robot-model.md); the bounds are explained where
-// they are asserted.
+// printed; the claims with the paper's tolerances are tests/paper (and
+// docs/paper-reproduction.md); the bounds here are explained where asserted.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -41,16 +41,16 @@ TEST(PaperStationaryTarget, ReachedWithoutCollisionAtAboutThreeMetresPerSecond) 
     EXPECT_EQ(r.commands_completed, 1);
     EXPECT_GT(r.min_clearance_m, 0.0);  // no collision: the disc never touched a wall
     // It stopped at the approach's stop distance from (10, 7); stereo range
-    // at 1 m is good to a few centimetres (a pixel of disparity is 2%).
+    // at 1 m is good to a few centimetres (a pixel of disparity is 2%), and
+    // the three frames a stopping range must agree over cost about 0.1 m.
     const double d = std::hypot(r.final_state.x - 10, r.final_state.y - 7);
     EXPECT_NEAR(d, stop, 0.15);
     // Time: the straight line is 12.21 m, so 11.21 m to the stop distance,
-    // 3.7 s at 3 m/s; the paper arrives in about 4.5 s. Our robot also
-    // accelerates at 2 m/s^2, turns at 30 deg/s from heading 0 to the
-    // target's 35 deg, swerves round two obstacles and slows into the stop
-    // distance: 8 s (an average of 1.4 m/s) bounds that with room for noise,
-    // while a robot that crawled or dithered round an obstacle would miss it.
-    EXPECT_LT(r.sim_time_s, 8.0);
+    // 3.7 s at 3 m/s; the paper arrives in about 4.5 s (measured: 4.5-4.6 s).
+    // The robot also accelerates at 6 m/s^2, turns at 30 deg/s from heading
+    // 0 to the target's 35 deg and slows into the stop distance: the
+    // reproduction's 5.4 s bounds it.
+    EXPECT_LT(r.sim_time_s, 5.4 + 1e-9);
     EXPECT_GE(r.sim_time_s, (std::hypot(10.0, 7.0) - stop - 0.15) / 3.0);
     // Never faster than 3 m/s, and the time is consistent with the path driven.
     for (const auto& row : r.trace) EXPECT_LE(row.speed, 3.0 + 1e-12);
@@ -71,8 +71,8 @@ TEST(PaperStationaryTarget, CameraPansEqualAndOppositeAndVergeOnApproach) {
     ASSERT_EQ(r.outcome, sim::Outcome::reached) << r.detail;
     // Once the head faces the target (the paper: about 1 s; we allow 1.5 s),
     // whenever both cameras see it: |cam_left + cam_right| is the head's
-    // facing error (twice it). The base swerving round the obstacles at 30
-    // deg/s makes the head lag a few degrees, so: small typically, bounded always.
+    // facing error (twice it). The crates stand beside the path, so the base
+    // turns only at the start: small typically, bounded always.
     std::vector<double> sum, verge_err, verge_far, verge_near;
     double d_near = 1e9;
     for (const auto& row : r.trace) {
@@ -95,14 +95,13 @@ TEST(PaperStationaryTarget, CameraPansEqualAndOppositeAndVergeOnApproach) {
                 "beyond 8 m -> %.2f deg within 1.5 m; |vergence - atan(b/2d)| median %.2f deg\n",
                 run.noise, static_cast<unsigned long long>(run.seed), med, q90, quantile(sum, 1.0), vfar, vnear,
                 quantile(verge_err, 0.5));
-    // The head lags the turning base: in steady state by (base step per
-    // frame) / (1 - exp(-head rate * 0.1 s)), 3 deg / 0.63 = 4.7 deg at the
-    // base's 30 deg/s, so |cl + cr| up to about 9.5 deg while it swerves
-    // (measured: median 2.9 to 3.7 deg, 90% 7.8 to 8.2 deg). Without
-    // obstacles it settles under 1 deg (next test).
-    EXPECT_LT(med, 4.0);
-    EXPECT_LT(q90, 10.0);
-    EXPECT_LT(quantile(sum, 1.0), 15.0);
+    // The head servo lags a turning base by (its turn rate) / (head rate),
+    // 3 deg at 30 deg/s, so |cl + cr| reaches about 4 deg while the base
+    // still turns after 1.5 s (measured: median 0.07 to 0.13 deg, 90% 0.31 to
+    // 0.52 deg, max 3.4 to 3.8 deg).
+    EXPECT_LT(med, 1.0);
+    EXPECT_LT(q90, 2.0);
+    EXPECT_LT(quantile(sum, 1.0), 6.0);
     // They verge as the robot closes in: about 1 deg each beyond 8 m
     // (atan(0.15 / 8) = 1.07 deg), over 5.7 deg within 1.5 m.
     EXPECT_LT(vfar, 1.5);
@@ -142,7 +141,7 @@ TEST(PaperStationaryTarget, PansSettleEqualAndOppositeWithoutObstacles) {
   const double d = std::hypot(r.final_state.x - 10, r.final_state.y - 7);
   std::printf("[empty field] %.1f s, %.2f m, stopped %.2f m from the target\n", r.sim_time_s, r.path_length_m, d);
   EXPECT_NEAR(d, stop, 0.15);  // it brakes in time: it does not coast past the stop distance
-  EXPECT_LT(r.sim_time_s, 6.5);
+  EXPECT_LT(r.sim_time_s, 5.4 + 1e-9);
 }
 
 TEST(PaperMovingTarget, Intercepted) {
@@ -161,7 +160,7 @@ TEST(PaperMovingTarget, Intercepted) {
     // Caught up while the target still moves, long before it comes to rest.
     // Approach slows into its stop distance (speed <= target_gain * (range -
     // stop)), so behind a target doing about 1 m/s it trails at about
-    // stop + 1 / target_gain (1.5 m); "caught" allows a quarter metre more.
+    // stop + 1 / target_gain (1.17 m); "caught" allows a quarter metre more.
     const double caught = stop + 1.0 / sc.robot.mediator.target_gain + 0.25;
     double closest = 1e9, t_caught = -1;
     for (const auto& row : r.trace) {
