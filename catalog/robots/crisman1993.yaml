@@ -39,7 +39,7 @@ sonar:
 
 mediator:
   safety_distance_m: 1.0 # a reading below this blocks its steering direction (ours)
-  lookahead_s: 0.25      # ... plus the distance covered in this time at the current speed (ours; 1.0 before)
+  lookahead_s: 0.5       # ... plus the distance covered in this time at the current speed (ours; 1.0 before)
   side_distance_m: 0.3   # readings below this within 45 deg block a direction too (ours; 0.45 before)
   speed_gain: 1.0        # 1/s: speed <= gain * (free distance ahead - radius): slower when closer
   steering_step_deg: 30  # (paper: the sonar's resolution)

@@ -18,27 +18,25 @@ double min_reading_near(const sensors::SonarRing& ring, const sensors::SonarScan
 }
 // Where the nearest echo of each sensor can lie: its cone, or the part a
 // neighbour does not share when that neighbour reads farther (the paper's
-// "interpolate between sensors"). Angles relative to the heading.
+// "interpolate between sensors"). Angles relative to the heading; one per
+// sensor, r = max_range when it hears nothing.
 struct Sector {
   double lo, hi, r;
 };
-int echo_sectors(const sensors::SonarRing& ring, const sensors::SonarScan& scan, Sector* out) {
+void echo_sectors(const sensors::SonarRing& ring, const sensors::SonarScan& scan, Sector* out) {
   const int N = scan.count;
   const double half = ring.config().cone / 2, sp = 2 * kPi / N;
   const double eps = 3 * ring.config().noise + 0.01;  // farther beyond reading noise
-  int n = 0;
   for (int i = 0; i < N; ++i) {
     const double r = scan.range[i];
-    if (r >= ring.config().max_range) continue;
     const double a = ring.sensor_angle(i);
     double lo = a - half, hi = a + half;
     if (N >= 3 && sp <= 2 * half) {
       if (scan.range[(i + 1) % N] > r + eps) hi = std::max(lo, a + sp - half);
       if (scan.range[(i + N - 1) % N] > r + eps) lo = std::min(hi, a - sp + half);
     }
-    out[n++] = {lo, hi, r};
+    out[i] = {lo, hi, r};
   }
-  return n;
 }
 // Angular distance from direction a to the arc [lo, hi] (0 inside).
 double arc_distance(double a, double lo, double hi) {
@@ -55,20 +53,39 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
   // stands in front of that wall).
   const double block_at = std::min(m.safety_distance + m.lookahead * in.speed, in.target_range - 0.3);
   Sector sec[sensors::kMaxSonars];
-  const int nsec = m.corridor ? echo_sectors(ring, scan, sec) : 0;
+  if (m.corridor) echo_sectors(ring, scan, sec);
   const double half_w = p.radius + m.corridor_margin;
-  // Distance along direction a to the nearest echo that can lie in the corridor.
-  auto corridor_free = [&](double a) {
+  // Distance along direction a to the nearest echo that can lie in the
+  // corridor (half-width hw). For blocking only the sensors whose cones
+  // contain a count (a subset of what the cone rule counts: it never blocks
+  // where that rule would not, so doorways stay open). For speed, also every
+  // echo within 90 deg that the body itself (radius + 2 cm) would sweep
+  // into: a turning robot crept into a wall beside its forward cones.
+  auto corridor_free = [&](double a, double wide, double hw) {
     double f = ring.config().max_range;
-    for (int i = 0; i < nsec; ++i) {
-      const double d = arc_distance(a, sec[i].lo, sec[i].hi);
-      if (d >= kPi / 2 || sec[i].r * std::sin(d) >= half_w) continue;
-      f = std::min(f, sec[i].r * std::cos(d));
+    int first, n;
+    if (wide > 0) ring.sensors_within(a, wide, first, n);
+    else ring.sensors_covering(a, first, n);
+    for (int k = 0; k < n; ++k) {
+      const Sector& e = sec[(first + k) % scan.count];
+      if (e.r >= ring.config().max_range) continue;
+      const double d = arc_distance(a, e.lo, e.hi);
+      if (d >= kPi / 2 || e.r * std::sin(d) >= hw) continue;
+      f = std::min(f, e.r * std::cos(d));
     }
     return f;
   };
-  auto clear = [&](double a) {
-    if (m.corridor) return corridor_free(a) >= block_at;
+  const double body_w = p.radius + 0.02;
+  // Hysteresis: after stepping away last period, the goal direction must be
+  // clear by 0.2 m more to be taken again (without it the choice flickered
+  // between the goal and a step every period at a doorway, and the robot
+  // dithered in place).
+  auto clear = [&](double a, bool goal_dir) {
+    const double hyst = goal_dir && in.prefer_side != 0 ? 0.2 : 0.0;
+    // ... and the body must have room to move off along a at all (else it
+    // crawled toward a wall at ever lower speed and ended stuck).
+    if (m.corridor)
+      return corridor_free(a, 0, half_w) >= block_at + hyst && corridor_free(a, kPi / 2, body_w) >= p.radius + 0.1;
     int first, n;
     ring.sensors_covering(a, first, n);
     for (int k = 0; k < n; ++k)
@@ -84,7 +101,7 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
     for (int sgn : {first, -first}) {
       if (k == 0 && sgn != first) continue;
       const double a = wrap_pi(in.goal_bearing + sgn * k * step);
-      if (clear(a)) {
+      if (clear(a, k == 0)) {
         out.steer = a;
         out.step = sgn * k;
         found = true;
@@ -111,7 +128,7 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
     for (int k = 0; k < n; ++k) r = std::min(r, scan.range[(first + k) % scan.count]);
     return r;
   };
-  const double ahead = m.corridor ? std::min(corridor_free(out.steer), corridor_free(0.0))
+  const double ahead = m.corridor ? std::min(corridor_free(out.steer, 0, half_w), corridor_free(0.0, kPi / 2, body_w))
                                   : std::min(cone_reading(out.steer), cone_reading(0.0));
   double v = std::min(p.max_speed, m.speed_gain * std::max(0.0, ahead - p.radius));
   v = std::min(v, m.target_gain * std::max(0.0, in.stop_range));
@@ -132,11 +149,16 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
   }
   // The base turns slowly (30 deg/s): hold speed back while the heading is far off.
   const double k = m.turn_slowdown;
-  v *= std::max(0.0, 1 - k + k * std::cos(std::min(std::abs(out.steer), kPi / 2)));
+  // The larger of the steering angle and the goal's bearing: with coupled
+  // servos the base follows the head, and a target far behind must not be
+  // driven away from while the head still turns to it (it was lost from
+  // behind a doorway that way).
+  const double off = std::max(std::abs(out.steer), std::abs(in.goal_bearing));
+  v *= std::max(0.0, 1 - k + k * std::cos(std::min(off, kPi / 2)));
   // Creep the last centimetres, but never into what is ahead: the floor
   // ignored the sonar, so a robot turning in a pocket crept forward at
   // min_speed into the wall in front (0.1 m kept for reading noise).
-  const double room = (m.corridor ? corridor_free(0.0) : cone_reading(0.0)) - p.radius - 0.1;
+  const double room = cone_reading(0.0) - p.radius - 0.1;
   if (in.stop_range > 0.02) v = std::max(v, std::min(m.min_speed, m.speed_gain * std::max(0.0, room)));
   out.speed = std::max(0.0, v);
   return out;

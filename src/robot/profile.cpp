@@ -20,7 +20,7 @@ RobotProfile crisman1993() {
   p.base = {5.0, deg2rad(30), -1e9, 1e9};
   // Kept equal to catalog/robots/crisman1993.yaml (docs/paper-reproduction.md).
   p.max_accel = 6.0;
-  p.mediator.lookahead = 0.25;
+  p.mediator.lookahead = 0.5;
   p.mediator.side_distance = 0.3;
   p.mediator.target_gain = 6.0;
   p.mediator.corridor = 1;
