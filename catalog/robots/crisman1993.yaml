@@ -47,6 +47,7 @@ mediator:
   target_gain: 6.0       # 1/s: slows into the stop distance (2.0 before; trails a 1 m/s target by 1/6 m)
   brake_fraction: 0.75   # of max_accel planned by the braking law v <= sqrt(2 f a s) (ours)
   turn_slowdown: 1.0     # speed x (1 - k + k cos(steering angle)) while the base turns (ours; 0 = none)
+  turn_slowdown_goal: 1  # ... the angle: the larger of the steering angle and the goal's bearing (0: steering only, before)
   corridor: 1            # 1: only echoes that can lie in the robot's corridor block (0: any echo in the cone, before)
   corridor_margin_m: 0.1 # m: corridor half-width = radius + this
   vergence_fraction: 0.3 # close no faster than asks this fraction of the cameras' 90 deg/s of vergence (0 = off)

@@ -153,7 +153,7 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
   // servos the base follows the head, and a target far behind must not be
   // driven away from while the head still turns to it (it was lost from
   // behind a doorway that way).
-  const double off = std::max(std::abs(out.steer), std::abs(in.goal_bearing));
+  const double off = m.turn_slowdown_goal ? std::max(std::abs(out.steer), std::abs(in.goal_bearing)) : std::abs(out.steer);
   v *= std::max(0.0, 1 - k + k * std::cos(std::min(off, kPi / 2)));
   // Creep the last centimetres, but never into what is ahead: the floor
   // ignored the sonar, so a robot turning in a pocket crept forward at

@@ -586,7 +586,7 @@ goals: []
                             {"robot.tracker.converged_deg", 90},      {"robot.max_accel", 2},
                             {"robot.mediator.target_gain", 2},        {"robot.mediator.lookahead_s", 1},
                             {"robot.mediator.side_distance_m", 0.45}, {"robot.mediator.corridor", 0},
-                            {"robot.mediator.vergence_fraction", 0}};
+                            {"robot.mediator.vergence_fraction", 0},  {"robot.mediator.turn_slowdown_goal", 0}};
     const std::vector<V> vs = {
         {"the bundled profile", "as published", {}},
         {"joint_model first_order -> critically_damped", "paper: \"second-order, critically damped\" (its formula is first order)", {}, true},
@@ -601,8 +601,9 @@ goals: []
         {"mediator.target_gain 6 -> 2 1/s", "ours: slows into the stop distance", {{"robot.mediator.target_gain", 2}}},
         {"mediator.brake_fraction 0.75 -> 0.25", "ours: braking law v <= sqrt(2 f a s)", {{"robot.mediator.brake_fraction", 0.25}}},
         {"mediator.turn_slowdown 1 -> 0", "ours: speed x cos(steering angle)", {{"robot.mediator.turn_slowdown", 0}}},
+        {"mediator.turn_slowdown_goal 1 -> 0", "ours: slow down by the goal's bearing too", {{"robot.mediator.turn_slowdown_goal", 0}}},
         {"mediator.corridor 1 -> 0", "ours: only echoes that can lie in the corridor block", {{"robot.mediator.corridor", 0}}},
-        {"mediator.lookahead_s 0.25 -> 1", "ours: blocking distance grows with speed", {{"robot.mediator.lookahead_s", 1}}},
+        {"mediator.lookahead_s 0.5 -> 1", "ours: blocking distance grows with speed", {{"robot.mediator.lookahead_s", 1}}},
         {"mediator.side_distance_m 0.3 -> 0.45", "ours: room for the body", {{"robot.mediator.side_distance_m", 0.45}}},
         {"mediator.vergence_fraction 0.3 -> 0", "ours: close no faster than the cameras verge",
          {{"robot.mediator.vergence_fraction", 0}}},

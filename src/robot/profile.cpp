@@ -104,6 +104,7 @@ const std::vector<ParamInfo>& params() {
     out.push_back({"substeps", "", "integration sub-steps per control period (integer)"});
     out.push_back({"camera.pixels", "px", "horizontal resolution (integer)"});
     out.push_back({"sonar.count", "", "number of sonar sensors (integer)"});
+    out.push_back({"mediator.turn_slowdown_goal", "", "1: slow down by the larger of the steering angle and the goal's bearing, 0: the steering angle (integer)"});
     out.push_back({"mediator.corridor", "", "1: block only echoes that can lie in the corridor, 0: any echo in the cone (integer)"});
     out.push_back({"tracker.servo_coupling", "", "1: servos coupled at the sub-step rate, 0: desired angles held per period (integer)"});
     out.push_back({"tracker.range_frames", "", "consecutive converged frames a stopping range must agree over (integer)"});
@@ -114,7 +115,8 @@ const std::vector<ParamInfo>& params() {
 
 bool has_param(const std::string& path) {
   return find(path) != nullptr || path == "substeps" || path == "camera.pixels" || path == "sonar.count" ||
-         path == "tracker.servo_coupling" || path == "tracker.range_frames" || path == "mediator.corridor";
+         path == "tracker.servo_coupling" || path == "tracker.range_frames" || path == "mediator.corridor" ||
+         path == "mediator.turn_slowdown_goal";
 }
 
 void set_param(RobotProfile& p, const std::string& path, double value) {
@@ -129,6 +131,7 @@ void set_param(RobotProfile& p, const std::string& path, double value) {
   if (path == "sonar.count") return set_int(p.sonar.count, 1, 64);
   if (path == "tracker.servo_coupling") return set_int(p.tracker.servo_coupling, 0, 1);
   if (path == "mediator.corridor") return set_int(p.mediator.corridor, 0, 1);
+  if (path == "mediator.turn_slowdown_goal") return set_int(p.mediator.turn_slowdown_goal, 0, 1);
   if (path == "tracker.range_frames") return set_int(p.tracker.range_frames, 1, kMaxRangeFrames);
   const Entry* e = find(path);
   if (!e) throw std::invalid_argument(fmt::format("unknown robot parameter 'robot.{}'", path));
@@ -143,6 +146,7 @@ double get_param(const RobotProfile& p, const std::string& path) {
   if (path == "sonar.count") return p.sonar.count;
   if (path == "tracker.servo_coupling") return p.tracker.servo_coupling;
   if (path == "mediator.corridor") return p.mediator.corridor;
+  if (path == "mediator.turn_slowdown_goal") return p.mediator.turn_slowdown_goal;
   if (path == "tracker.range_frames") return p.tracker.range_frames;
   const Entry* e = find(path);
   if (!e) throw std::invalid_argument(fmt::format("unknown robot parameter 'robot.{}'", path));

@@ -44,6 +44,7 @@ struct Mediator {
   double target_gain = 2.0;      // 1/s: speed <= gain * (target range - stop distance)
   double brake_fraction = 0.75;  // of max_accel planned for braking: speed <= sqrt(2 * fraction * max_accel * distance left)
   double turn_slowdown = 1.0;    // 0..1: speed scaled by (1 - k + k cos(steering angle)) while the base turns
+  int turn_slowdown_goal = 1;    // 1: the angle is the larger of the steering angle and the goal's bearing; 0: steering only
   // 0: a direction is blocked by any close reading in a cone containing it
   // (the earlier rule); 1: only by an echo that can lie in the robot's
   // corridor along it (each echo placed in its cone, or the half of it a

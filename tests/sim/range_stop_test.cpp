@@ -17,7 +17,7 @@ constexpr const char* kRocks = "environments/planetary_rock_field.yaml";
 const Overrides kEarlier = {{"robot.tracker.servo_coupling", 0}, {"robot.max_accel", 2},
                             {"robot.mediator.target_gain", 2},   {"robot.mediator.lookahead_s", 1},
                             {"robot.mediator.side_distance_m", 0.45}, {"robot.mediator.corridor", 0},
-                            {"robot.mediator.vergence_fraction", 0}};
+                            {"robot.mediator.vergence_fraction", 0}, {"robot.mediator.turn_slowdown_goal", 0}};
 
 double to_flag(const Scenario& sc, const sim::EpisodeResult& r) {
   const auto* l = sc.world->env().find_landmark("lander_ramp_flag");
