@@ -76,7 +76,6 @@ void check_ordering(const Case& c) {
   header();
   const auto paper = measure(c, kPaper);
   ASSERT_EQ(paper.result.outcome, sim::Outcome::reached) << paper.result.detail;
-  measure(c, kEqual.front());  // for the table
   for (const auto& r : kOscillating) {
     SCOPED_TRACE(r.name());
     const auto eq = measure(c, r);
