@@ -451,6 +451,53 @@ Report reproduce(const Options& opt) {
                           "trails at 1.47-1.49 m from 6.6 s until the target stops", ok});
   }
 
+  // ---------------------------------------------------------------- Figures 8 and 9 (section 5)
+  {
+    const Field snell = field_from_file(c, "environments/snell_third_floor.yaml");
+    struct Route {
+      const char* id;
+      const char* fig;
+      const char* claim;
+      const char* goal;
+      const char* commands;
+    };
+    const Route routes[] = {
+        {"fig8.route", "5, Fig. 8", "elevators to the Snell-Dana doorway in three approaches (vending machine sign, doorknob, door sign)",
+         "snell_dana_doorway", "approach:vending_machine_sign,approach:doorknob,approach:door_sign"},
+        {"fig9.route", "5, Fig. 9", "elevators to the office in four approaches (fire alarm, office door sign, fire alarm, poster)",
+         "office", "approach:fire_alarm_1,approach:office_door_sign,approach:fire_alarm_2,approach:office_poster"}};
+    for (const auto& rt : routes) {
+      const auto* goal = snell.world->env().find_goal(rt.goal);
+      const auto* start = snell.world->env().find_start("elevators");
+      if (!goal || !start) throw std::invalid_argument("snell_third_floor: no elevators start or goal");
+      auto robot = c.robot;
+      auto cat = c.catalog;
+      const sim::Simulator sim(*snell.world, robot, cat);
+      std::string err;
+      const auto cmds = sim::parse_commands(rt.commands, &err);
+      bool ok = true;
+      std::vector<std::string> parts;
+      for (const auto& k : keys) {
+        sim::Options o;
+        o.noise = k.noise;
+        o.seed = k.seed;
+        o.trace = true;
+        const auto r = sim.run(sim::start_state(*start), *cmds, o, goal);
+        ok = ok && r.outcome == sim::Outcome::reached && r.min_clearance_m > 0;
+        parts.push_back(fmt::format("{}: {} in {:.1f} s, {:.1f} m", run_name(k.noise, k.seed), sim::to_string(r.outcome),
+                                    r.sim_time_s, r.path_length_m));
+        if (!k.noise) {
+          std::vector<std::pair<std::string, const sim::EpisodeResult*>> rr{{"noise off", &r}};
+          rep.figures.push_back({std::string(rt.id).substr(0, 4) + "_path",
+                                 fmt::format("Path of the robot to {} (cf. section {})", rt.goal, rt.fig), "", "",
+                                 path_figure(snell, rr, false)});
+        }
+      }
+      rep.claims.push_back({rt.id, rt.fig, rt.claim, "reached", join(parts),
+                            "the goal reached with these commands, no collision (noise off and seeds 1-3)", "reached", ok});
+    }
+  }
+
   // ---------------------------------------------------------------- stability (4.6)
   if (opt.stability_grid) {
     struct T {

@@ -25,7 +25,7 @@ namespace {
 const std::map<std::string, bool> kExpected = {
     {"fig6.arrival", true},        {"fig6.smooth", true},      {"fig4.equal_opposite", true},
     {"fig5.head", true},           {"sonar.corners", true},    {"fig4.verged", true},
-    {"fig7.intercept", true},      {"stability.ordered", true}, {"stability.equal", true},
+    {"fig7.intercept", true},      {"fig8.route", true},       {"fig9.route", true},      {"stability.ordered", true}, {"stability.equal", true},
     // The weakest: 20/50/10 (6 reversals) and 50/5/10 (8) against at most 3
     // for any ordered triple (docs/stability.md).
     {"stability.breaks_order", true},
@@ -90,6 +90,7 @@ TEST(PaperReproduction, OnFieldsGeneratedHere) {
     SCOPED_TRACE(c.id + ": " + c.measured);
     EXPECT_TRUE(c.holds);
   }
+  EXPECT_GE(r.claims.size(), 9u);
 }
 
 TEST(PaperReproduction, TheCornerSonarProfileKeepsInStep) {
