@@ -662,7 +662,9 @@ goals: []
     };
     const double d60 = c.robot.stereo_baseline / 2 / std::tan(deg2rad(60));
     for (const auto& v : vs) {
-      Variant out{v.name, v.what};
+      Variant out;
+      out.name = v.name;
+      out.what = v.what;
       const auto e6 = run(c, v.field6 ? *v.field6 : fields6.front(), "approach:target", v.ov, false, 1, false, v.damped);
       const auto m6 = measure6(e6);
       out.outcome6 = m6.outcome;
