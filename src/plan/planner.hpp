@@ -137,13 +137,15 @@ class Planner {
   double reach(const std::vector<std::string>& set) const;
   // The command bound for a pair whose disc-geodesic shortest path is `reference_length_m`.
   int command_bound(double reference_length_m) const;
+  // How a plan validates for a pair: its noise-free run and the sequential
+  // noisy rollouts (memoized per pair and plan, as the search uses them).
+  Validation validate(const world::Start& start, const world::Goal& goal, const std::vector<sim::Command>& cmds,
+                      std::uint64_t pair_seed) const;
 
  private:
   // length_limit: no plan longer than this is wanted (a subset already has a perfect one that long).
   Plan search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
               std::uint64_t pair_seed, int length_limit) const;
-  Validation validate(const world::Start& start, const world::Goal& goal, const std::vector<sim::Command>& cmds,
-                      std::uint64_t pair_seed) const;
 
   const sim::Simulator& sim_;
   const geo::FreeSpace& fs_;

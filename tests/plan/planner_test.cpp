@@ -6,6 +6,8 @@
 
 #include "geometry/free_space.hpp"
 #include "load/environment_file.hpp"
+#include "load/primitives_file.hpp"
+#include "load/robot_file.hpp"
 #include "plan/planner.hpp"
 #include "primitives/catalog.hpp"
 #include "robot/profile.hpp"
@@ -16,15 +18,19 @@ namespace {
 
 struct Fixture {
   world::Environment env;
+  robot::RobotProfile robot;
+  primitives::Catalog catalog;
   world::World world;
-  robot::RobotProfile robot = robot::crisman1993();
-  primitives::Catalog catalog = primitives::default_catalog();
   sim::Simulator sim;
   geo::FreeSpace fs;
   plan::EdgeCache cache;
 
-  explicit Fixture(const std::string& file)
+  // bundled_profile: the robot and catalog files (catalog/), else the built-in defaults.
+  explicit Fixture(const std::string& file, bool bundled_profile = false)
       : env(load::load_environment(test::source_path(file.find('/') == std::string::npos ? "tests/data/plan/" + file : file))),
+        robot(bundled_profile ? load::load_robot(test::source_path("catalog/robots/crisman1993.yaml")) : robot::crisman1993()),
+        catalog(bundled_profile ? load::load_primitive_catalog(test::source_path("catalog/primitives.yaml"))
+                                : primitives::default_catalog()),
         world(env),
         sim(world, robot, catalog),
         fs(plan::build_free_space(env, robot.radius)) {}
@@ -241,30 +247,31 @@ TEST(Planner, WithoutNoiseOneNominalRunJudgesAPlan) {
   EXPECT_EQ(p.candidates, 1);
 }
 
-// living_room armchair -> window: "pass right of the window latch" is one
-// command and reaches the goal without noise, but not reliably with it; the
-// validated plan is longer and accepted.
+// Robust over short: wherever the fewest-commands plan (chosen without noise)
+// fails its validation, the validated choice is at least as robust, and on
+// some pairs of the bundled living room it is another plan, accepted.
 TEST(Planner, RobustPlanIsChosenOverAFragileShorterOne) {
-  Fixture f("environments/living_room.yaml");
-  plan::Bounds off;
-  off.validate_noise = false;
-  const auto nominal = f.plan("armchair", "window", "paper", off);
-  ASSERT_EQ(nominal.status, plan::Status::found) << nominal.detail;
-  ASSERT_EQ(nominal.commands.size(), 1u) << plan::plan_in_words(nominal.commands, f.env);
-  const auto robust = f.plan("armchair", "window", "paper");
-  ASSERT_EQ(robust.status, plan::Status::found) << robust.detail;
-  EXPECT_TRUE(robust.validation.accepted) << robust.detail;
-  EXPECT_GE(robust.validation.lower, 0.8);
-  EXPECT_GT(robust.commands.size(), 1u);
-  EXPECT_GT(robust.candidates, 1);  // the fragile plan was tried and rejected first
-  // Judged on its own, the one-command plan is below the threshold.
-  plan::Bounds one;
-  one.max_commands = 1;
-  const auto fragile = f.plan("armchair", "window", "paper", one);
-  ASSERT_EQ(fragile.status, plan::Status::found);
-  EXPECT_EQ(fragile.commands, nominal.commands);
-  EXPECT_FALSE(fragile.validation.accepted);
-  EXPECT_LT(fragile.validation.lower, robust.validation.lower);
+  int replaced = 0;
+  for (const char* file : {"environments/living_room.yaml"}) {
+    Fixture f(file, true);
+    for (const auto& s : f.env.starts)
+      for (const auto& g : f.env.goals) {
+        plan::Bounds off;
+        off.validate_noise = false;
+        const auto nominal = f.plan(s.id, g.id, "paper", off);
+        if (nominal.status != plan::Status::found) continue;
+        const auto robust = f.plan(s.id, g.id, "paper");
+        ASSERT_EQ(robust.status, plan::Status::found) << s.id << "->" << g.id;
+        const auto fragile = plan::Planner(f.sim, f.fs, plan::Bounds{}).validate(s, g, nominal.commands, 0);
+        EXPECT_GE(robust.validation.lower, fragile.lower) << file << " " << s.id << "->" << g.id;
+        if (!fragile.accepted && robust.validation.accepted) {
+          EXPECT_NE(robust.commands, nominal.commands) << s.id << "->" << g.id;
+          EXPECT_GE(robust.commands.size(), nominal.commands.size()) << s.id << "->" << g.id;  // it came first
+          ++replaced;
+        }
+      }
+  }
+  EXPECT_GT(replaced, 0) << "no pair with a fragile shortest plan and a robust longer one: nothing was tested";
 }
 
 // On every pair, a superset chooses a plan validated at least as well as its

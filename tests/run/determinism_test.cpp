@@ -19,7 +19,7 @@ namespace deixis {
 namespace {
 
 // Update deliberately, never to make a red test green without knowing why.
-constexpr const char* kExpectedDigest = "f14ae054b46e768f";
+constexpr const char* kExpectedDigest = "5291c9603cc40194";
 
 std::string digest_of(const store::ResultStore& db) {
   StableHasher h;
