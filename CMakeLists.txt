@@ -91,12 +91,14 @@ deixis_module(primitives DEPS deixis_control)
 deixis_module(sim DEPS deixis_primitives)
 deixis_module(plan DEPS deixis_sim)
 deixis_module(experiment DEPS deixis_plan nlohmann_json::nlohmann_json)
+# The commands' JSON form (the text form is sim's), for the edges below.
+deixis_module(format DEPS deixis_sim nlohmann_json::nlohmann_json)
 # Edges: files, storage, execution, reports.
 deixis_module(load DEPS deixis_experiment PRIVATE_DEPS yaml-cpp)
 deixis_module(store DEPS deixis_common nlohmann_json::nlohmann_json PRIVATE_DEPS SQLite::SQLite3)
-deixis_module(run DEPS deixis_load deixis_store TBB::tbb)
+deixis_module(run DEPS deixis_load deixis_store deixis_format TBB::tbb)
 deixis_module(perf DEPS deixis_run)
-deixis_module(report DEPS deixis_store deixis_load deixis_render nlohmann_json::nlohmann_json)
+deixis_module(report DEPS deixis_store deixis_load deixis_render deixis_format nlohmann_json::nlohmann_json)
 include(src/report/assets.cmake)  # the HTML report's embedded scripts (web/)
 
 add_library(deixis_core INTERFACE)

@@ -13,6 +13,7 @@
 #include "common/angles.hpp"
 #include "common/csv.hpp"
 #include "experiment/overrides.hpp"
+#include "format/commands_json.hpp"
 #include "geometry/free_space.hpp"
 #include "geometry/spl.hpp"
 #include "plan/planner.hpp"
@@ -34,16 +35,6 @@ struct EpisodeArgs {
   PlannerArgs planner;
   bool json = false;
 };
-
-nlohmann::json commands_json(const std::vector<sim::Command>& cmds) {
-  auto cl = nlohmann::json::array();
-  for (const auto& c : cmds) {
-    nlohmann::json o{{"primitive", c.primitive}, {"landmark", c.landmarks.front()}};
-    if (c.landmarks.size() > 1) o["landmarks"] = c.landmarks;
-    cl.push_back(o);
-  }
-  return cl;
-}
 
 std::string trace_csv(const std::vector<sim::TraceRow>& rows) {
   std::string out = "t,x,y,heading_deg,head_pan_deg,cam_left_deg,cam_right_deg,speed,command_index,target_seen,"
@@ -130,7 +121,7 @@ int run_episode(const EpisodeArgs& a) {
     j["goal"] = a.goal;
     j["seed"] = a.seed;
     j["noise"] = opt.noise;
-    j["commands"] = commands_json(cmds);
+    j["commands"] = format::to_json(cmds);
     if (planned) {
       j["set"] = a.set;
       j["plan_found"] = planned->status == plan::Status::found;

@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/planner_options.hpp"
 #include "experiment/overrides.hpp"
+#include "format/commands_json.hpp"
 #include "geometry/free_space.hpp"
 #include "load/environment_file.hpp"
 #include "load/primitives_file.hpp"
@@ -68,8 +69,9 @@ void add_plan(CLI::App& app, int& exit_code) {
                        {"validation_runs", p.validation.runs}, {"validation_successes", p.validation.successes},
                        {"success_lb", p.validation.lower}, {"accepted", p.validation.accepted},
                        {"chosen_from", p.chosen_from}};
-      j["commands"] = nlohmann::json::array();
-      for (const auto& c : p.commands) j["commands"].push_back({{"primitive", c.primitive}, {"landmarks", c.landmarks}});
+      // plan --json has always listed "landmarks", also for one landmark.
+      j["commands"] = format::to_json(p.commands);
+      for (std::size_t i = 0; i < p.commands.size(); ++i) j["commands"][i]["landmarks"] = p.commands[i].landmarks;
       std::printf("%s\n", j.dump(2).c_str());
     } else if (p.status == plan::Status::found) {
       std::printf("%s\n", plan::plan_in_words(p.commands, env).c_str());

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/csv.hpp"
+#include "format/commands_json.hpp"
 
 namespace deixis::report {
 
@@ -24,33 +25,8 @@ double ratio(double num_, double den) {
 }  // namespace
 
 std::string commands_text(const std::string& commands_json) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(commands_json);
-  } catch (const nlohmann::json::exception&) {
-    return commands_json;
-  }
-  if (!j.is_array()) return commands_json;
-  std::string out;
-  for (const auto& c : j) {
-    if (!out.empty()) out += ';';
-    if (c.is_string()) {
-      out += c.get<std::string>();
-      continue;
-    }
-    if (!c.is_object() || !c.contains("primitive") || !c["primitive"].is_string()) return commands_json;
-    out += c["primitive"].get<std::string>();
-    out += ':';
-    std::vector<std::string> lms;
-    if (c.contains("landmarks") && c["landmarks"].is_array()) {
-      for (const auto& l : c["landmarks"])
-        if (l.is_string()) lms.push_back(l.get<std::string>());
-    } else if (c.contains("landmark") && c["landmark"].is_string()) {
-      lms.push_back(c["landmark"].get<std::string>());
-    }
-    for (std::size_t i = 0; i < lms.size(); ++i) out += (i ? "+" : "") + lms[i];
-  }
-  return out;
+  const auto cmds = format::parse_commands_json(commands_json);
+  return cmds ? sim::to_string(*cmds, sim::kCsvCommandSeparator) : commands_json;
 }
 
 namespace {

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "common/version.hpp"
+#include "format/commands_json.hpp"
 #include "geometry/polygon.hpp"
 #include "load/environment_file.hpp"
 #include "render/svg_map.hpp"
@@ -52,32 +53,10 @@ std::vector<std::size_t> thin(std::size_t n, std::size_t max_points) {
   return out;
 }
 
-struct Command {
-  std::string primitive;
-  std::vector<std::string> landmarks;
-};
-
-std::vector<Command> parse_commands(const std::string& commands_json) {
-  std::vector<Command> out;
-  json j;
-  try {
-    j = json::parse(commands_json);
-  } catch (const json::exception&) {
-    return out;
-  }
-  if (!j.is_array()) return out;
-  for (const auto& c : j) {
-    if (!c.is_object() || !c.contains("primitive") || !c["primitive"].is_string()) continue;
-    Command cmd{c["primitive"].get<std::string>(), {}};
-    if (c.contains("landmarks") && c["landmarks"].is_array()) {
-      for (const auto& l : c["landmarks"])
-        if (l.is_string()) cmd.landmarks.push_back(l.get<std::string>());
-    } else if (c.contains("landmark") && c["landmark"].is_string() && !c["landmark"].get<std::string>().empty()) {
-      cmd.landmarks.push_back(c["landmark"].get<std::string>());
-    }
-    out.push_back(std::move(cmd));
-  }
-  return out;
+// Unreadable commands (an older or damaged store) show as none.
+std::vector<sim::Command> parse_commands(const std::string& commands_json) {
+  auto cmds = format::parse_commands_json(commands_json);
+  return cmds ? std::move(*cmds) : std::vector<sim::Command>{};
 }
 
 struct TraceData {
@@ -89,7 +68,7 @@ struct TraceData {
 
 struct TaskData {
   PairSummary p;
-  std::vector<Command> commands;
+  std::vector<sim::Command> commands;
   int sweep = 0;  // index into the sorted sweep points
   std::string failure_detail;  // the first failed episode's reason
   double spl_sum = 0, spl_sq = 0;

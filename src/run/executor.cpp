@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/angles.hpp"
+#include "format/commands_json.hpp"
 #include "geometry/free_space.hpp"
 #include "geometry/spl.hpp"
 #include "plan/planner.hpp"
@@ -27,16 +28,6 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 constexpr std::size_t kMaxTraceSamples = 3000;  // per stored trace: every k-th control period beyond this
-
-std::string commands_json(const std::vector<sim::Command>& cmds) {
-  auto j = nlohmann::json::array();
-  for (const auto& c : cmds) {
-    nlohmann::json o{{"primitive", c.primitive}, {"landmark", c.landmarks.empty() ? "" : c.landmarks.front()}};
-    if (c.landmarks.size() > 1) o["landmarks"] = c.landmarks;
-    j.push_back(o);
-  }
-  return j.dump();
-}
 
 std::vector<store::TracePoint> trace_points(const std::vector<sim::TraceRow>& rows) {
   const std::size_t stride = rows.size() <= kMaxTraceSamples ? 1 : (rows.size() + kMaxTraceSamples - 1) / kMaxTraceSamples;
@@ -188,7 +179,7 @@ store::TaskRecord Executor::run(const experiment::Task& t) {
     auto& pi = rec.plan;
     pi.status = plan::to_string(plan.status);
     pi.detail = plan.detail;
-    pi.commands = commands_json(plan.commands);
+    pi.commands = format::commands_json(plan.commands);
     pi.words = plan.commands.empty() ? "" : plan::plan_in_words(plan.commands, env);
     pi.n_commands = static_cast<int>(plan.commands.size());
     pi.reference_length_m = plan.reference_length_m;

@@ -14,22 +14,11 @@
 #include "primitives/catalog.hpp"
 #include "robot/joint.hpp"
 #include "robot/profile.hpp"
+#include "sim/command.hpp"
 #include "sensors/sonar.hpp"
 #include "world/world.hpp"
 
 namespace deixis::sim {
-
-// One deictic command: a primitive and the landmark(s) it refers to.
-struct Command {
-  std::string primitive;
-  std::vector<std::string> landmarks;  // one, or two for go_between
-  bool operator==(const Command&) const = default;
-};
-std::string to_string(const Command& c);  // "approach:tv", "go_between:jamb_l+jamb_r"
-// Parses "P:L" or "P:L1+L2"; returns nullopt and sets *error on bad syntax.
-std::optional<Command> parse_command(std::string_view text, std::string* error);
-// Parses a comma-separated list.
-std::optional<std::vector<Command>> parse_commands(std::string_view text, std::string* error);
 
 // How an execution ended.
 enum class Outcome {
