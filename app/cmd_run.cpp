@@ -58,7 +58,6 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-std::string pct(double v) { return v == v ? fmt::format("{:.1f}%", 100 * v) : "-"; }
 
 void print_table(const store::ResultStore& db) {
   const auto rows = report::coverage_rows(db);
@@ -81,7 +80,7 @@ void print_table(const store::ResultStore& db) {
     if (swept) line += fmt::format("{:<{}}  ", r.sweep_point, w_pt);
     std::printf("%s%6d  %9d  %5d  %7d  %6d  %11d  %9s  %8s  %8s  %13s\n", line.c_str(), r.pairs, r.reachable_pairs,
                 r.planned_pairs, r.no_plan_pairs, r.budget_exhausted_pairs, r.unreachable_pairs,
-                pct(r.existence).c_str(), pct(r.success_rate).c_str(), pct(r.plan_success_rate).c_str(),
+                report::percent(r.existence).c_str(), report::percent(r.success_rate).c_str(), report::percent(r.plan_success_rate).c_str(),
                 report::coverage_text(r).c_str());
   }
   std::printf("(budget: pairs whose planning budget ran out, unknown; coverage low-high: unknown pairs as failures "

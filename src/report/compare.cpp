@@ -237,7 +237,6 @@ bool proved_or_unknown(const std::string& plan_status) {
   return plan_status == "no_plan" || plan_status == "budget_exhausted";
 }
 
-std::string pct(double v) { return std::isfinite(v) ? fmt::format("{:.1f}%", 100 * v) : "-"; }
 std::string signed_pts(double v) { return std::isfinite(v) ? fmt::format("{:+.1f}", 100 * v) : "-"; }
 std::string interval_pts(const Interval& i) {
   return std::isfinite(i.lo) ? fmt::format("[{:+.1f}, {:+.1f}]", 100 * i.lo, 100 * i.hi) : "";
@@ -452,10 +451,10 @@ std::string compare_text(const CompareResult& r) {
   for (const auto& g : r.groups) {
     std::string line = fmt::format("{:<{}}  {:<{}}  ", g.environment, w_env, g.primitive_set, w_set);
     if (swept) line += fmt::format("{:<{}}  ", g.sweep_point, w_pt);
-    line += fmt::format("{:>8} {:>8} {:>7} {:>5} {:>7}   {:>8} {:>8} {:>7} {:>5} {:>7}  {}\n", pct(g.base.success_rate),
-                        pct(g.current.success_rate), signed_pts(g.current.success_rate - g.base.success_rate),
+    line += fmt::format("{:>8} {:>8} {:>7} {:>5} {:>7}   {:>8} {:>8} {:>7} {:>5} {:>7}  {}\n", percent(g.base.success_rate),
+                        percent(g.current.success_rate), signed_pts(g.current.success_rate - g.base.success_rate),
                         fmt::format("-{}+{}", g.episodes.lost, g.episodes.gained), pvalue(g.episodes.p_drop),
-                        pct(g.base.coverage), pct(g.current.coverage), signed_pts(g.current.coverage - g.base.coverage),
+                        percent(g.base.coverage), percent(g.current.coverage), signed_pts(g.current.coverage - g.base.coverage),
                         fmt::format("-{}+{}", g.pairs.lost, g.pairs.gained), pvalue(g.pairs.p_drop),
                         g.regressed ? "REGRESSION: " + g.why : "ok");
     o += line;
@@ -525,10 +524,10 @@ std::string compare_html(const CompareResult& r) {
         "<td class=\"n\">{} <small>of {}</small></td><td class=\"n\">{}</td><td class=\"n\">{} <small>{}</small></td>"
         "<td class=\"n\">{} / {}</td><td class=\"n\">{}</td><td class=\"verdict-cell\">{}</td></tr>\n",
         g.regressed ? " class=\"bad\"" : "", e(g.environment), e(g.primitive_set),
-        swept ? "<td>" + e(g.sweep_point) + "</td>" : std::string(), pct(g.base.success_rate),
-        g.base.episodes, pct(g.current.success_rate), signed_pts(g.current.success_rate - g.base.success_rate),
+        swept ? "<td>" + e(g.sweep_point) + "</td>" : std::string(), percent(g.base.success_rate),
+        g.base.episodes, percent(g.current.success_rate), signed_pts(g.current.success_rate - g.base.success_rate),
         e(interval_pts(g.success_change)), g.episodes.lost, g.episodes.gained, pvalue(g.episodes.p_drop),
-        pct(g.base.coverage), g.base.reachable_pairs, pct(g.current.coverage),
+        percent(g.base.coverage), g.base.reachable_pairs, percent(g.current.coverage),
         signed_pts(g.current.coverage - g.base.coverage), e(interval_pts(g.coverage_change)), g.pairs.lost,
         g.pairs.gained, pvalue(g.pairs.p_drop), g.regressed ? e("regression: " + g.why) : "ok");
   }

@@ -131,10 +131,18 @@ std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
   return out;
 }
 
-std::string coverage_text(const CoverageRow& r, int decimals) {
-  if (std::isnan(r.coverage_low)) return "-";
-  if (r.coverage_high == r.coverage_low) return fmt::format("{:.{}f}%", 100 * r.coverage_low, decimals);
-  return fmt::format("{:.{}f}-{:.{}f}%", 100 * r.coverage_low, decimals, 100 * r.coverage_high, decimals);
+std::string percent(double v, int decimals, std::string_view undefined) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}%", 100 * v, decimals) : std::string(undefined);
+}
+
+std::string percent_range(double lo, double hi, int decimals, std::string_view dash) {
+  return fmt::format("{:.{}f}{}{:.{}f}%", 100 * lo, decimals, dash, 100 * hi, decimals);
+}
+
+std::string coverage_text(const CoverageRow& r, int decimals, std::string_view dash) {
+  if (!std::isfinite(r.coverage_low)) return std::string(dash);
+  if (r.coverage_high == r.coverage_low) return percent(r.coverage_low, decimals);
+  return percent_range(r.coverage_low, r.coverage_high, decimals, dash);
 }
 
 std::vector<CoverageRow> coverage_rows(const store::ResultStore& s) { return coverage_rows(pair_summaries(s)); }

@@ -7,6 +7,7 @@
 #include <limits>
 #include <ostream>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -74,9 +75,14 @@ struct CoverageRow {
   Interval coverage_low_ci{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};  // Wilson over pairs
 };
 
+// A rate as "40.0%" (`decimals` after the point); `undefined` when it is not finite.
+// The one percent format of the reports, compare and `run`'s summary.
+std::string percent(double v, int decimals = 1, std::string_view undefined = "-");
+// "40.0-60.0%", `dash` between the ends.
+std::string percent_range(double lo, double hi, int decimals = 1, std::string_view dash = "-");
 // "40.0%" or, while unknown pairs make coverage a range, "40.0-60.0%"
-// (`decimals` after the point; "-" when undefined).
-std::string coverage_text(const CoverageRow& r, int decimals = 1);
+// (`decimals` after the point; `dash` between the ends and when undefined).
+std::string coverage_text(const CoverageRow& r, int decimals = 1, std::string_view dash = "-");
 
 // The plan's commands JSON ([{"primitive","landmark"|"landmarks"}...]) as
 // "P:L;P:L1+L2"; text that is not such JSON is returned unchanged.

@@ -141,17 +141,11 @@ std::string rate_colour(double r) {
   return fmt::format("#{:02x}{:02x}{:02x}", mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b));
 }
 
-std::string pct(double v) { return std::isfinite(v) ? fmt::format("{:.0f}%", 100 * v) : "–"; }
-std::string pct_interval(const Interval& i) {
-  return std::isfinite(i.lo) ? fmt::format("{:.0f}–{:.0f}%", 100 * i.lo, 100 * i.hi) : "";
-}
-
+// The page shows whole percents and an en dash.
+std::string pct(double v) { return percent(v, 0, "–"); }
+std::string pct_interval(const Interval& i) { return std::isfinite(i.lo) ? percent_range(i.lo, i.hi, 0, "–") : ""; }
 // Coverage as "40%" or, while unknown pairs make it a range, "40–60%".
-std::string coverage_range(const CoverageRow& r) {
-  if (!std::isfinite(r.coverage_low)) return "–";
-  if (r.coverage_high == r.coverage_low) return pct(r.coverage_low);
-  return fmt::format("{:.0f}–{:.0f}%", 100 * r.coverage_low, 100 * r.coverage_high);
-}
+std::string coverage_range(const CoverageRow& r) { return coverage_text(r, 0, "–"); }
 
 class Builder {
  public:
@@ -1268,7 +1262,7 @@ class Builder {
         if (a.episodes) {
           const double n = double(a.episodes), m = a.spl / n;
           const double var = n > 1 ? std::max(0.0, (a.spl_sq - n * m * m) / (n - 1)) : 0.0;
-          const double half = 1.959963984540054 * std::sqrt(var / n);
+          const double half = kZ95 * std::sqrt(var / n);
           r3["value"] = m;
           r3["lo"] = std::max(0.0, m - half);
           r3["hi"] = std::min(1.0, m + half);

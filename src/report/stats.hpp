@@ -1,18 +1,17 @@
 #pragma once
-// Small, exact statistics for the reports: Wilson score intervals for rates and
-// the exact McNemar test for paired outcomes (flips between two result sets).
+// Small, exact statistics for the reports: the exact McNemar test for paired
+// outcomes (flips between two result sets) and intervals built on the Wilson
+// score interval of common/stats.hpp (the one the planner uses too).
 #include <cstdint>
 #include <utility>
 #include <vector>
 
+#include "common/stats.hpp"
+
 namespace deixis::report {
 
-struct Interval {
-  double lo = 0, hi = 0;  // NaN, NaN when n == 0
-};
-
-// 95% (z = 1.959964) Wilson score interval of k successes in n trials.
-Interval wilson(std::int64_t k, std::int64_t n, double z = 1.959963984540054);
+using deixis::Interval;
+using deixis::wilson;
 
 // Exact binomial tail: P(X >= k) for X ~ Binomial(n, 1/2).
 double binomial_half_upper_tail(std::int64_t k, std::int64_t n);
@@ -33,7 +32,7 @@ McNemar mcnemar_exact(std::int64_t lost, std::int64_t gained);
 // when every flip goes one way. Without flips phi is taken as 0. `base_successes`
 // counts successes in BASE.
 Interval paired_difference(std::int64_t lost, std::int64_t gained, std::int64_t base_successes, std::int64_t n,
-                           double z = 1.959963984540054);
+                           double z = kZ95);
 
 // 95% interval of a pooled rate sum(k_i) / sum(n_i) whose runs come in
 // clusters (the runs of one plan are not independent of each other): a
