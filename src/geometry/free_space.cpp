@@ -54,6 +54,28 @@ struct Edge {
   double w;  // m
 };
 
+using NodePairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+// Undirected CSR adjacency over `n` node ids: a leg weighs its length, an arc
+// r times the angle it turns. Per node, legs come first, then arcs, each in
+// list order (Dijkstra's ties follow this order).
+template <class NodeAt>
+void build_adjacency(std::size_t n, const NodePairs& legs, const NodePairs& arcs, double r, const NodeAt& node,
+                     std::vector<std::uint32_t>& start, std::vector<Edge>& adj) {
+  start.assign(n + 1, 0);
+  for (const auto& [a, b] : legs) ++start[a + 1], ++start[b + 1];
+  for (const auto& [a, b] : arcs) ++start[a + 1], ++start[b + 1];
+  for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  adj.resize(start.back());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  auto link = [&](std::uint32_t a, std::uint32_t b, double w) {
+    adj[fill[a]++] = {b, w};
+    adj[fill[b]++] = {a, w};
+  };
+  for (const auto& [a, b] : legs) link(a, b, (node(a).p - node(b).p).norm());
+  for (const auto& [a, b] : arcs) link(a, b, r * std::abs(node(a).rel - node(b).rel));
+}
+
 Vec2 left_normal(Vec2 d) { return {-d.y(), d.x()}; }
 double cross2(Vec2 a, Vec2 b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -256,7 +278,7 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
 
   // Bitangents between every pair of circles whose tangent points both lie in
   // their wedges, kept when the leg is collision-free.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> legs;
+  NodePairs legs;
   const int nc = static_cast<int>(fs.corners.size());
   const double r = radius;
   for (int i = 0; i < nc; ++i) {
@@ -317,25 +339,13 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
     fs.nodes = std::move(sorted);
     for (auto& [a, b] : legs) a = new_id[a], b = new_id[b];
   }
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
+  NodePairs arcs;
   for (int i = 0; i < nc; ++i)
     for (std::uint32_t v = fs.corner_start[i]; v + 1 < fs.corner_start[i + 1]; ++v)
       if (fs.arc_clear(fs.nodes[v], fs.nodes[v + 1])) arcs.emplace_back(v, v + 1);
 
-  // Undirected CSR adjacency.
-  const size_t nn = fs.nodes.size();
-  fs.adj_start.assign(nn + 1, 0);
-  for (const auto& [a, b] : legs) ++fs.adj_start[a + 1], ++fs.adj_start[b + 1];
-  for (const auto& [a, b] : arcs) ++fs.adj_start[a + 1], ++fs.adj_start[b + 1];
-  for (size_t v = 0; v < nn; ++v) fs.adj_start[v + 1] += fs.adj_start[v];
-  fs.adj.resize(fs.adj_start.back());
-  std::vector<std::uint32_t> fill(fs.adj_start.begin(), fs.adj_start.end() - 1);
-  auto link = [&](std::uint32_t a, std::uint32_t b, double w) {
-    fs.adj[fill[a]++] = {b, w};
-    fs.adj[fill[b]++] = {a, w};
-  };
-  for (const auto& [a, b] : legs) link(a, b, (fs.nodes[a].p - fs.nodes[b].p).norm());
-  for (const auto& [a, b] : arcs) link(a, b, r * std::abs(fs.nodes[a].rel - fs.nodes[b].rel));
+  build_adjacency(fs.nodes.size(), legs, arcs, r, [&](std::uint32_t v) -> const Node& { return fs.nodes[v]; },
+                  fs.adj_start, fs.adj);
 
   FreeSpace out;
   out.impl_ = std::move(impl);
@@ -353,7 +363,7 @@ std::vector<std::vector<ReferencePath>> solve(const FreeSpace::Impl& fs, const s
   const auto nb = static_cast<std::uint32_t>(fs.nodes.size());
   constexpr std::uint32_t kNone = UINT32_MAX;
   std::vector<Node> extra;  // ids nb + i
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> legs, arcs;
+  NodePairs legs, arcs;
   auto add = [&](const Node& n) {
     extra.push_back(n);
     return nb + static_cast<std::uint32_t>(extra.size() - 1);
@@ -414,20 +424,9 @@ std::vector<std::vector<ReferencePath>> solve(const FreeSpace::Impl& fs, const s
 
   // Query edges as a CSR over all node ids.
   const auto total = static_cast<std::uint32_t>(nb + extra.size());
-  std::vector<std::uint32_t> xs(total + 1, 0);
-  for (const auto& [a, b] : legs) ++xs[a + 1], ++xs[b + 1];
-  for (const auto& [a, b] : arcs) ++xs[a + 1], ++xs[b + 1];
-  for (std::uint32_t v = 0; v < total; ++v) xs[v + 1] += xs[v];
-  std::vector<Edge> xadj(xs.back());
-  {
-    std::vector<std::uint32_t> fill(xs.begin(), xs.end() - 1);
-    auto link = [&](std::uint32_t a, std::uint32_t b, double w) {
-      xadj[fill[a]++] = {b, w};
-      xadj[fill[b]++] = {a, w};
-    };
-    for (const auto& [a, b] : legs) link(a, b, (node(a).p - node(b).p).norm());
-    for (const auto& [a, b] : arcs) link(a, b, fs.r * std::abs(node(a).rel - node(b).rel));
-  }
+  std::vector<std::uint32_t> xs;
+  std::vector<Edge> xadj;
+  build_adjacency(total, legs, arcs, fs.r, node, xs, xadj);
   std::vector<char> is_query(total, 0);  // 1 start, 2 goal
   for (auto v : start_node)
     if (v != kNone) is_query[v] = 1;

@@ -35,13 +35,7 @@ constexpr std::size_t kMaxSweepPoints = 100000;
 constexpr double kMaxTasks = 1000000;
 
 std::string suggest(const std::string& word, const std::vector<std::string>& known) {
-  std::string best;
-  size_t best_d = std::max<size_t>(3, word.size() / 3);
-  for (const auto& k : known) {
-    const size_t d = edit_distance(word, k);
-    if (d < best_d) best_d = d, best = k;
-  }
-  if (!best.empty()) return fmt::format(" (did you mean '{}'?)", best);
+  if (auto hint = did_you_mean(word, known, std::max<size_t>(3, word.size() / 3)); !hint.empty()) return hint;
   if (known.empty() || known.size() > 30) return "";
   std::string list;
   for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;

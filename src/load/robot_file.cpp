@@ -14,13 +14,9 @@ using namespace detail;
 namespace {
 
 std::string suggest(const std::string& path) {
-  std::string best;
-  size_t best_d = 4;
-  for (const auto& p : robot::params()) {
-    const size_t d = edit_distance(path, p.path);
-    if (d < best_d) best_d = d, best = p.path;
-  }
-  return best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best);
+  std::vector<std::string> known;
+  for (const auto& p : robot::params()) known.push_back(p.path);
+  return did_you_mean(path, known, 4);
 }
 
 // Walks nested maps; every leaf is a numeric parameter at its dotted path,

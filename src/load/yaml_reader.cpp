@@ -355,14 +355,8 @@ void MapReader::finish(const std::vector<std::string>& also_allowed) {
     if (!it->first.IsScalar()) continue;
     const std::string k = it->first.Scalar();
     if (std::find(known.begin(), known.end(), k) != known.end()) continue;
-    std::string best;
-    size_t best_d = 3;
-    for (const auto& cand : known) {
-      const size_t d = edit_distance(k, cand);
-      if (d < best_d) best_d = d, best = cand;
-    }
     std::string msg = fmt::format("unknown key '{}'", k);
-    if (!best.empty()) msg += fmt::format(" (did you mean '{}'?)", best);
+    if (const auto hint = did_you_mean(k, known, 3); !hint.empty()) msg += hint;
     else {
       std::vector<std::string> sorted = known;
       std::sort(sorted.begin(), sorted.end());
@@ -538,6 +532,20 @@ size_t edit_distance(const std::string& a, const std::string& b) {
     std::swap(prev, cur);
   }
   return prev[b.size()];
+}
+
+std::string nearest(const std::string& word, const std::vector<std::string>& known, size_t below) {
+  std::string best;
+  for (const auto& k : known) {
+    const size_t d = edit_distance(word, k);
+    if (d < below) below = d, best = k;
+  }
+  return best;
+}
+
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& known, size_t below) {
+  const std::string best = nearest(word, known, below);
+  return best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best);
 }
 
 }  // namespace deixis::load::detail

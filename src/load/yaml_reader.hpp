@@ -90,5 +90,10 @@ std::optional<double> number_field(MapReader& m, const std::string& key, bool re
 std::optional<std::string> string_field(MapReader& m, const std::string& key, bool required);
 
 size_t edit_distance(const std::string& a, const std::string& b);
+// The first of `known` nearest to `word` by edit distance, if nearer than
+// `below`; "" otherwise.
+std::string nearest(const std::string& word, const std::vector<std::string>& known, size_t below);
+// " (did you mean 'W'?)" for that nearest word, or "".
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& known, size_t below);
 
 }  // namespace deixis::load::detail

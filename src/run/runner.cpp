@@ -11,6 +11,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <unordered_map>
@@ -20,6 +21,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
+
+#include "common/utc.hpp"
 
 namespace deixis::run {
 
@@ -82,12 +85,7 @@ class Progress {
                        finished, total_, done_, failed_, skipped_, rate, duration_text(elapsed), eta);
   }
   static void line(const std::string& s) {
-    const std::time_t now = std::time(nullptr);
-    char ts[32];
-    std::tm tm{};
-    gmtime_r(&now, &tm);
-    std::strftime(ts, sizeof ts, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    std::fprintf(stderr, "[%s] deixis run: %s\n", ts, s.c_str());
+    std::fprintf(stderr, "[%s] deixis run: %s\n", utc_now().c_str(), s.c_str());
     std::fflush(stderr);
   }
   ProgressMode mode_;
@@ -397,18 +395,24 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   return s;
 }
 
+namespace {
+
+// A shard's K or N, from the command line or the environment: decimal digits
+// only, at most 9 of them (an int).
+std::optional<int> shard_number(const std::string& x) {
+  if (x.empty() || x.size() > 9 || x.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return std::stoi(x);
+}
+
+}  // namespace
+
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  auto num = [&](const std::string& x) {
-    if (x.empty() || x.size() > 9 || x.find_first_not_of("0123456789") != std::string::npos)
-      throw std::invalid_argument(fmt::format("--shard must be K/N with 0 <= K < N, got '{}'", text));
-    return std::stoi(x);
-  };
   if (slash == std::string::npos) throw std::invalid_argument(fmt::format("--shard must be K/N, got '{}'", text));
-  Shard s{num(text.substr(0, slash)), num(text.substr(slash + 1)), "--shard"};
-  if (s.count < 1 || s.index >= s.count)
+  const auto k = shard_number(text.substr(0, slash)), n = shard_number(text.substr(slash + 1));
+  if (!k || !n || *n < 1 || *k >= *n)
     throw std::invalid_argument(fmt::format("--shard must be K/N with 0 <= K < N, got '{}'", text));
-  return s;
+  return Shard{*k, *n, "--shard"};
 }
 
 Shard shard_from_environment(const std::function<const char*(const char*)>& getenv_fn) {
@@ -426,9 +430,9 @@ Shard shard_from_environment(const std::function<const char*(const char*)>& gete
     if (count.empty())
       throw std::invalid_argument(fmt::format("{} is set but {} is not: set it or pass --shard K/N", id_name, cname));
     auto number = [&](const std::string& v, const char* name) {
-      if (v.empty() || v.size() > 9 || v.find_first_not_of("0123456789") != std::string::npos)
-        throw std::invalid_argument(fmt::format("{}='{}' is not a whole number", name, v));
-      return std::stoi(v);
+      const auto n = shard_number(v);
+      if (!n) throw std::invalid_argument(fmt::format("{}='{}' is not a whole number", name, v));
+      return *n;
     };
     const int k = number(id, id_name), c = number(count, cname);
     if (c < 1 || k >= c)

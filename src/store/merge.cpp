@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common/csv.hpp"
+#include "common/utc.hpp"
 #include "store/store_impl.hpp"
 
 namespace deixis::store {
@@ -131,11 +132,11 @@ void merge_into(ResultStore& out, const std::vector<ResultStore>& ins, const std
       auto& s = im.st(
           "INSERT INTO attempts (task_id, attempts, last_started_utc) VALUES (?1, ?2, ?3) "
           "ON CONFLICT (task_id) DO UPDATE SET attempts = MAX(attempts, excluded.attempts)");
-      s.bind(1, id).bind(2, n).bind(3, detail::now_utc()).run();
+      s.bind(1, id).bind(2, n).bind(3, utc_now()).run();
     }
   }
   im.exec("DELETE FROM attempts WHERE task_id IN (SELECT task_id FROM tasks)", "merging");
-  im.st("UPDATE experiment SET updated_utc = ?1 WHERE id = 1").bind(1, detail::now_utc()).run();
+  im.st("UPDATE experiment SET updated_utc = ?1 WHERE id = 1").bind(1, utc_now()).run();
   tx.commit();
 }
 
@@ -174,7 +175,7 @@ MergeStats merge_databases(const std::string& out, const std::vector<std::string
   const std::string tmp = detail::temp_beside(out, "merging");
   detail::remove_db_files(tmp);
   try {
-    meta.updated_utc = detail::now_utc();
+    meta.updated_utc = utc_now();
     ResultStore o = MergeAccess::create_at(tmp, meta);
     merge_into(o, ins, inputs, out, stats);
   } catch (...) {

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/hash.hpp"
+#include "common/utc.hpp"
 #include "common/version.hpp"
 #include "store/store_impl.hpp"
 
@@ -102,15 +103,6 @@ void fail(sqlite3* db, int rc, const std::string& path, std::string_view doing) 
   const std::string msg = fmt::format("{}: {}: {} (sqlite: {})", path, doing, words, detail);
   if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT) throw NotADeixisDatabase(msg);
   throw StoreError(msg);
-}
-
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 Stmt::Stmt(sqlite3* db, const std::string& path, std::string_view sql) : db_(db), path_(path), sql_(sql) {
@@ -693,7 +685,7 @@ ResultStore ResultStore::open(const std::string& path, const ExperimentMeta& met
   if (fs::is_directory(path, ec)) throw StoreError(fmt::format("{}: is a folder, not a database file", path));
   if (!fs::exists(fs::symlink_status(path, ec))) {
     check_creatable(path);
-    meta.created_utc = meta.updated_utc = detail::now_utc();
+    meta.created_utc = meta.updated_utc = utc_now();
     const std::string tmp = temp_beside(path, "creating");
     remove_db_files(tmp);
     try {
@@ -726,7 +718,7 @@ ResultStore ResultStore::open(const std::string& path, const ExperimentMeta& met
     for (const char* sql : {"DELETE FROM traces", "DELETE FROM episodes", "DELETE FROM tasks", "DELETE FROM attempts",
                             "DELETE FROM environments", "DELETE FROM runs"})
       im->exec(sql, "replacing old results");
-    meta.created_utc = meta.updated_utc = detail::now_utc();
+    meta.created_utc = meta.updated_utc = utc_now();
     write_meta_row(*im, meta,
                    "UPDATE experiment SET name = ?1, config_json = ?2, config_hash = ?3, code_version = ?4, "
                    "host = ?5, created_utc = ?6, updated_utc = ?7 WHERE id = 1");
@@ -760,7 +752,7 @@ std::int64_t ResultStore::begin_run(const std::string& details_json) {
   }
   auto& s = impl_->st(
       "INSERT INTO runs (started_utc, code_version, host, details_json, status) VALUES (?1, ?2, ?3, ?4, 'running')");
-  s.bind(1, detail::now_utc()).bind(2, code_version()).bind(3, host_name()).bind(4, details).run();
+  s.bind(1, utc_now()).bind(2, code_version()).bind(3, host_name()).bind(4, details).run();
   s.reset();
   impl_->run_id = sqlite3_last_insert_rowid(impl_->db);
   return impl_->run_id;
@@ -770,7 +762,7 @@ void ResultStore::end_run(std::string_view status) {
   require_writable(*impl_);
   if (!impl_->run_id) return;
   auto& s = impl_->st("UPDATE runs SET ended_utc = ?1, status = ?2 WHERE run_id = ?3");
-  s.bind(1, detail::now_utc()).bind(2, status).bind(3, impl_->run_id).run();
+  s.bind(1, utc_now()).bind(2, status).bind(3, impl_->run_id).run();
   s.reset();
   impl_->run_id = 0;
 }
@@ -794,7 +786,7 @@ void ResultStore::mark_started(const std::vector<std::string>& task_ids) {
   require_writable(*impl_);
   if (task_ids.empty()) return;
   Transaction tx(*impl_, true);
-  const std::string now = detail::now_utc();
+  const std::string now = utc_now();
   for (const auto& id : task_ids) {
     auto& s = impl_->st(kUpsertAttempt);
     s.bind(1, id).bind(2, now).run();
@@ -855,7 +847,7 @@ std::size_t ResultStore::write_tasks(const std::vector<TaskRecord>& tasks) {
     im.st(kDeleteAttempts).bind(1, t.task_id).run();
     ++written;
   }
-  const std::string now = detail::now_utc();
+  const std::string now = utc_now();
   im.st(kTouchExperiment).bind(1, now).run();
   if (im.run_id && written) im.st(kCountRun).bind(1, static_cast<std::int64_t>(written)).bind(2, im.run_id).run();
   tx.commit();

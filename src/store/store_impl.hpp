@@ -26,7 +26,6 @@ inline constexpr const char* kTraceFormat = "f32le-v1";     // 8 float32 + 1 int
 std::string describe(int rc);  // an SQLite result code in plain words
 // Throws StoreError (NotADeixisDatabase for NOTADB/CORRUPT): "PATH: DOING: words (sqlite: msg)".
 [[noreturn]] void fail(sqlite3* db, int rc, const std::string& path, std::string_view doing);
-std::string now_utc();  // ISO 8601, seconds
 
 // A prepared statement with bound parameters (1-based) and typed columns (0-based).
 class Stmt {
