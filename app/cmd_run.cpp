@@ -51,6 +51,17 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+// Test only (docs/experiments.md, "Test hooks"): tests/app/ make the real
+// binary throw, crash or dawdle inside chosen tasks. The library never reads
+// the environment for them.
+run::ExecutorHooks test_hooks_from_environment() {
+  run::ExecutorHooks h;
+  if (const char* v = std::getenv("DEIXIS_TEST_THROW_TASK")) h.throw_task = v;
+  if (const char* v = std::getenv("DEIXIS_TEST_CRASH_TASK")) h.crash_task = v;
+  if (const char* v = std::getenv("DEIXIS_TEST_TASK_DELAY_MS")) h.delay_ms = std::atoi(v);
+  return h;
+}
+
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream ss;
@@ -139,7 +150,7 @@ int run_experiment(const RunArgs& a) {
   db.begin_run(details.dump());
   install_stop_handlers();
 
-  run::Executor executor(spec, points);
+  run::Executor executor(spec, points, test_hooks_from_environment());
   run::RunSummary sum;
   try {
     sum = run::run_tasks(spec, points, tasks, all.size(), executor, db, ro, &g_stop);

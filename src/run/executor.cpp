@@ -77,13 +77,12 @@ struct Executor::Group {
   }
 };
 
-Executor::Executor(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points)
-    : spec_(spec), points_(points) {
+Executor::Executor(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points,
+                   ExecutorHooks hooks)
+    : spec_(spec), points_(points), hooks_(std::move(hooks)) {
   groups_.resize(spec.environments.size() * points.size());
   for (auto& g : groups_) g = std::make_unique<Group>();
-  if (const char* h = std::getenv("DEIXIS_TEST_THROW_TASK")) throw_hook_ = h;
-  if (const char* h = std::getenv("DEIXIS_TEST_CRASH_TASK")) crash_hook_ = h;
-  if (const char* h = std::getenv("DEIXIS_TEST_TASK_DELAY_MS")) delay_ms_ = std::clamp(std::atoi(h), 0, 60000);
+  hooks_.delay_ms = std::clamp(hooks_.delay_ms, 0, 60000);
 }
 
 Executor::~Executor() = default;
@@ -154,16 +153,16 @@ store::TaskRecord Executor::run(const experiment::Task& t) {
   store::TaskRecord rec;
   try {
     const auto& env = spec_.environments.at(t.env);
-    if (hook_matches(crash_hook_, t, env)) {  // test hook: a task that kills the process
+    if (hook_matches(hooks_.crash_task, t, env)) {  // test hook: a task that kills the process
       const rlimit no_core{0, 0};
       setrlimit(RLIMIT_CORE, &no_core);
       std::abort();
     }
-    if (delay_ms_ > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms_));
+    if (hooks_.delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(hooks_.delay_ms));
     Group& g = group(t);
     if (!g.build_error.empty()) throw std::runtime_error(g.build_error);
-    if (hook_matches(throw_hook_, t, env))
-      throw std::runtime_error(fmt::format("DEIXIS_TEST_THROW_TASK: task {} throws on purpose", t.id));
+    if (hook_matches(hooks_.throw_task, t, env))
+      throw std::runtime_error(fmt::format("test hook: task {} throws on purpose", t.id));
 
     const world::Start* start = env.find_start(t.start);
     const world::Goal* goal = env.find_goal(t.goal);

@@ -3,11 +3,7 @@
 // `repetitions` times. Per (environment, sweep point) the world, robot,
 // catalog, simulator, free space and planner edge cache are built once and
 // shared by that group's tasks (read-only but for the thread-safe cache).
-//
-// Test hooks (documented in docs/experiments.md), read once at construction:
-//   DEIXIS_TEST_THROW_TASK=<task id | environment name>  the task throws (recorded as error)
-//   DEIXIS_TEST_CRASH_TASK=<task id | environment name>  the task aborts the process
-//   DEIXIS_TEST_TASK_DELAY_MS=<ms>  every task first sleeps this long (kill tests need a run in progress)
+// Faults on purpose come only from ExecutorHooks, given by the caller.
 #include <cstddef>
 #include <memory>
 #include <mutex>
@@ -27,17 +23,29 @@ class TaskRunner {
   // Thread-safe. Never throws for a problem of the task: that is recorded as
   // status error with its message.
   virtual store::TaskRecord run(const experiment::Task& t) = 0;
+  // The tasks the runner will hand over this run (after skipping finished
+  // ones): an executor may free what a task needs once it is done.
+  virtual void expect(const std::vector<experiment::Task>& /*tasks*/) {}
+};
+
+// Faults on purpose, for tests of the runner and of `deixis run` (tests/app/
+// kill the real binary). Each names a task id or an environment; empty: none.
+struct ExecutorHooks {
+  std::string throw_task;  // the task throws (recorded as status error)
+  std::string crash_task;  // the task aborts the process (no core file)
+  int delay_ms = 0;        // ms every task first sleeps (kill tests need a run in progress)
 };
 
 class Executor : public TaskRunner {
  public:
   // spec and points must outlive the executor.
-  Executor(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points);
+  Executor(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points,
+           ExecutorHooks hooks = {});
   ~Executor() override;
 
   // Optional: the tasks this executor will run; a group's shared state is
   // freed once all its expected tasks are done (bounded memory on long sweeps).
-  void expect(const std::vector<experiment::Task>& tasks);
+  void expect(const std::vector<experiment::Task>& tasks) override;
   store::TaskRecord run(const experiment::Task& t) override;
 
   struct Group;
@@ -47,8 +55,7 @@ class Executor : public TaskRunner {
   const experiment::Spec& spec_;
   const std::vector<experiment::SweepPoint>& points_;
   std::vector<std::unique_ptr<Group>> groups_;  // env * points + point
-  std::string throw_hook_, crash_hook_;
-  int delay_ms_ = 0;
+  ExecutorHooks hooks_;
 };
 
 store::TaskKey task_key(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points,

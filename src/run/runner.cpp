@@ -158,11 +158,11 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   std::stable_sort(suspects.begin(), suspects.end(),
                    [&](const auto* a, const auto* b) { return attempts[a->id] < attempts[b->id]; });
 
-  if (auto* ex = dynamic_cast<Executor*>(&runner)) {
+  {
     std::vector<experiment::Task> expected;
     for (const auto* v : {&suspects, &fresh})
       for (const auto* t : *v) expected.push_back(*t);
-    ex->expect(expected);
+    runner.expect(expected);
   }
 
   Progress progress(opt.progress, opt.log_every_s, tasks.size(), s.skipped);

@@ -263,9 +263,9 @@ TEST_F(RunnerTest, ShardsMergedEqualOneRun) {
 }
 
 TEST_F(RunnerTest, ATaskThatThrowsIsAnErrorAndTheOthersFinish) {
-  setenv("DEIXIS_TEST_THROW_TASK", "hall", 1);
-  run::Executor ex(spec_, points_);  // reads the hook now
-  unsetenv("DEIXIS_TEST_THROW_TASK");
+  run::ExecutorHooks hooks;
+  hooks.throw_task = "hall";
+  run::Executor ex(spec_, points_, hooks);
   auto db = open("err.db");
   const auto s = run(db, ex, 2);
   EXPECT_EQ(s.failed, 4u);  // hall: 1 start x 2 goals x 2 sets
