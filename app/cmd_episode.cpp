@@ -18,6 +18,7 @@
 #include "geometry/spl.hpp"
 #include "plan/planner.hpp"
 #include "app/planner_options.hpp"
+#include "app/usage_error.hpp"
 #include "load/environment_file.hpp"
 #include "load/primitives_file.hpp"
 #include "load/robot_file.hpp"
@@ -56,11 +57,11 @@ int run_episode(const EpisodeArgs& a) {
     experiment::apply_override(robot, catalog, key, value);
   }
   const world::Start* start = env.find_start(a.start);
-  if (!start) throw std::invalid_argument(fmt::format("{}: no start named '{}'", a.env, a.start));
+  if (!start) throw UsageError(fmt::format("{}: no start named '{}'", a.env, a.start));
   const world::Goal* goal = nullptr;
   if (!a.goal.empty()) {
     goal = env.find_goal(a.goal);
-    if (!goal) throw std::invalid_argument(fmt::format("{}: no goal named '{}'", a.env, a.goal));
+    if (!goal) throw UsageError(fmt::format("{}: no goal named '{}'", a.env, a.goal));
   }
   const world::World world(env);
   const sim::Simulator sim(world, robot, catalog);
@@ -68,8 +69,8 @@ int run_episode(const EpisodeArgs& a) {
   std::optional<plan::Plan> planned;
   if (!a.set.empty()) {
     const auto* set = catalog.find_set(a.set);
-    if (!set) throw std::invalid_argument(fmt::format("no primitive set named '{}' in {}/primitives.yaml", a.set, a.catalog_dir));
-    if (!goal) throw std::invalid_argument("--set plans to a goal: give --goal");
+    if (!set) throw UsageError(fmt::format("no primitive set named '{}' in {}/primitives.yaml", a.set, a.catalog_dir));
+    if (!goal) throw UsageError("--set plans to a goal: give --goal");
     const auto fs = plan::build_free_space(env, robot.radius);
     plan::EdgeCache cache;
     planned = plan::Planner(sim, fs, to_bounds(a.planner, a.noise == "on"), &cache)
@@ -78,10 +79,17 @@ int run_episode(const EpisodeArgs& a) {
   } else {
     std::string err;
     auto parsed = sim::parse_commands(a.commands, &err);
-    if (!parsed) throw std::invalid_argument(err);
+    if (!parsed) throw UsageError(fmt::format("--commands: {}", err));
     cmds = *parsed;
+    // Names the simulator does not know are the user's (the planner's commands are known).
+    for (const auto& c : cmds) {
+      try {
+        sim.check(c);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(fmt::format("--commands: {}", e.what()));
+      }
+    }
   }
-  for (const auto& c : cmds) sim.check(c);
   sim::Options opt;
   opt.noise = a.noise == "on";
   opt.seed = a.seed;

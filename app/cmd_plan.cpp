@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "app/planner_options.hpp"
+#include "app/usage_error.hpp"
 #include "experiment/overrides.hpp"
 #include "format/commands_json.hpp"
 #include "geometry/free_space.hpp"
@@ -50,9 +51,9 @@ void add_plan(CLI::App& app, int& exit_code) {
     const auto* start = env.find_start(a->start);
     const auto* goal = env.find_goal(a->goal);
     const auto* set = catalog.find_set(a->set);
-    if (!start) throw std::invalid_argument(fmt::format("{}: no start named '{}'", a->env, a->start));
-    if (!goal) throw std::invalid_argument(fmt::format("{}: no goal named '{}'", a->env, a->goal));
-    if (!set) throw std::invalid_argument(fmt::format("no primitive set named '{}'", a->set));
+    if (!start) throw UsageError(fmt::format("{}: no start named '{}'", a->env, a->start));
+    if (!goal) throw UsageError(fmt::format("{}: no goal named '{}'", a->env, a->goal));
+    if (!set) throw UsageError(fmt::format("no primitive set named '{}'", a->set));
     const world::World world(env);
     const sim::Simulator sim(world, robot, catalog);
     const auto fs = plan::build_free_space(env, robot.radius);

@@ -18,6 +18,8 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "app/usage_error.hpp"
+#include "common/error.hpp"
 #include "common/version.hpp"
 #include "experiment/overrides.hpp"
 #include "experiment/tasks.hpp"
@@ -62,6 +64,16 @@ run::ExecutorHooks test_hooks_from_environment() {
   return h;
 }
 
+run::Shard shard_option(const std::string& text) {
+  try {
+    auto s = run::parse_shard(text);
+    s.source = "--shard";
+    return s;
+  } catch (const Error& e) {
+    throw UsageError(fmt::format("--shard: {}", e.what()));
+  }
+}
+
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream ss;
@@ -101,11 +113,12 @@ void print_table(const store::ResultStore& db) {
 int run_experiment(const RunArgs& a) {
   load::ExperimentOptions lo;
   lo.catalog_dir = a.catalog_dir;
+  lo.params_origin = "--param";
   for (const auto& p : a.params) lo.params.push_back(experiment::parse_assignment(p));
   const auto spec = load::load_experiment(a.experiment, lo);  // InputError: exit 1, nothing written
 
   const run::Shard shard = a.shard.empty() ? run::shard_from_environment([](const char* k) { return std::getenv(k); })
-                                           : run::parse_shard(a.shard);
+                                           : shard_option(a.shard);
   const auto points = experiment::sweep_points(spec);
   const auto all = experiment::expand(spec, points);
   std::vector<experiment::Task> tasks;

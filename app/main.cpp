@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "app/usage_error.hpp"
+#include "common/error.hpp"
 #include "common/diagnostic.hpp"
 #include "common/version.hpp"
 
@@ -33,12 +35,25 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     app.exit(e);
     return 2;
+  } catch (const deixis::app::UsageError& e) {
+    std::fprintf(stderr, "deixis: %s\n", e.what());
+    return 2;
   } catch (const deixis::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "deixis: %s\n", e.what());
-    return 2;
+  } catch (const deixis::Error& e) {
+    switch (e.kind()) {
+      case deixis::ErrorKind::bad_input:  // a value given on the command line, refused by the library
+        std::fprintf(stderr, "deixis: %s\n", e.what());
+        return 2;
+      case deixis::ErrorKind::contract_violation:  // a bug, not the user's doing
+        std::fprintf(stderr, "deixis: internal error (contract violation): %s\n", e.what());
+        return 1;
+      case deixis::ErrorKind::io:
+        break;
+    }
+    std::fprintf(stderr, "deixis: error: %s\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "deixis: error: %s\n", e.what());
     return 1;

@@ -7,12 +7,14 @@
 
 #include <fmt/format.h>
 
+#include "common/error.hpp"
+
 namespace deixis::experiment {
 
 void apply_override(robot::RobotProfile& r, primitives::Catalog& c, const std::string& path, double value) {
   if (path.rfind("robot.", 0) == 0) return robot::set_param(r, path.substr(6), value);
   if (path.rfind("primitives.", 0) == 0) return primitives::set_param(c, path.substr(11), value);
-  throw std::invalid_argument(
+  throw bad_input(
       fmt::format("unknown parameter path '{}' (paths start with robot. or primitives.)", path));
 }
 
@@ -31,13 +33,13 @@ std::string check_override_path(const primitives::Catalog& c, const std::string&
 std::pair<std::string, double> parse_assignment(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 >= text.size())
-    throw std::invalid_argument(fmt::format("'{}' is not KEY=VALUE", text));
+    throw bad_input(fmt::format("'{}' is not KEY=VALUE", text));
   const std::string key = text.substr(0, eq), val = text.substr(eq + 1);
   errno = 0;
   char* end = nullptr;
   const double v = std::strtod(val.c_str(), &end);
   if (end != val.c_str() + val.size() || !std::isfinite(v) || errno == ERANGE)
-    throw std::invalid_argument(fmt::format("'{}': value '{}' is not a finite number", key, val));
+    throw bad_input(fmt::format("'{}': value '{}' is not a finite number", key, val));
   return {key, v};
 }
 

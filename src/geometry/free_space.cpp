@@ -20,6 +20,7 @@
 #include <string>
 #include <utility>
 
+#include "common/error.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/primitives.hpp"
 #include "geometry/wall_index.hpp"
@@ -92,7 +93,7 @@ Ring cleaned(const Ring& in, bool ccw) {
   r.reserve(in.size());
   for (const auto& p : in) {
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
-      throw std::invalid_argument("build_free_space: non-finite vertex");
+      throw contract_violation("build_free_space: non-finite vertex");
     if (r.empty() || p != r.back()) r.push_back(p);
   }
   while (r.size() > 1 && r.front() == r.back()) r.pop_back();
@@ -221,12 +222,12 @@ const char* to_string(PathStatus s) {
 
 FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstacles, double radius) {
   if (!(radius > 0) || !std::isfinite(radius))
-    throw std::invalid_argument("build_free_space: radius must be > 0 and finite, got " + std::to_string(radius));
+    throw contract_violation("build_free_space: radius must be > 0 and finite, got " + std::to_string(radius));
   auto impl = std::make_shared<FreeSpace::Impl>();
   FreeSpace::Impl& fs = *impl;
   fs.r = radius;
   fs.boundary = cleaned(boundary, true);
-  if (fs.boundary.size() < 3) throw std::invalid_argument("build_free_space: boundary needs >= 3 distinct vertices");
+  if (fs.boundary.size() < 3) throw contract_violation("build_free_space: boundary needs >= 3 distinct vertices");
   for (const auto& o : obstacles) {
     Ring ring = cleaned(o, false);
     if (ring.size() < 3) continue;

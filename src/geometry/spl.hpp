@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/error.hpp"
+
 namespace deixis::geo {
 
 // success: the episode reached its goal. reference_len (l, m): the shortest
@@ -23,7 +25,7 @@ namespace deixis::geo {
 inline double spl(bool success, double reference_len, double path_len) {
   if (!success) return 0.0;
   if (!std::isfinite(reference_len) || reference_len < 0 || !std::isfinite(path_len) || path_len < 0)
-    throw std::invalid_argument("spl: a successful episode needs finite lengths >= 0, got reference " +
+    throw contract_violation("spl: a successful episode needs finite lengths >= 0, got reference " +
                                 std::to_string(reference_len) + " m, path " + std::to_string(path_len) + " m");
   if (reference_len == 0) return path_len == 0 ? 1.0 : 0.0;
   return reference_len / std::max(path_len, reference_len);

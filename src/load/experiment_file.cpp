@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "common/angles.hpp"
+#include "common/error.hpp"
 #include "common/hash.hpp"
 #include "experiment/overrides.hpp"
 #include "experiment/tasks.hpp"
@@ -270,7 +271,7 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
       if (base_ok) {
         try {
           experiment::apply_override(spec.robot_profile, spec.catalog, key, *num);
-        } catch (const std::invalid_argument& e) {
+        } catch (const Error& e) {
           ctx.error(v, kp, e.what());
           continue;
         }
@@ -282,14 +283,14 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
   }
   for (const auto& [key, value] : opt.params) {
     if (auto why = check_path(key); !why.empty()) {
-      ctx.diagnostics().push_back({"--param", 0, 0, key, why});
+      ctx.diagnostics().push_back({opt.params_origin, 0, 0, key, why});
       continue;
     }
     if (base_ok) {
       try {
         experiment::apply_override(spec.robot_profile, spec.catalog, key, value);
-      } catch (const std::invalid_argument& e) {
-        ctx.diagnostics().push_back({"--param", 0, 0, key, e.what()});
+      } catch (const Error& e) {
+        ctx.diagnostics().push_back({opt.params_origin, 0, 0, key, e.what()});
         continue;
       }
     }
@@ -315,7 +316,7 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
         continue;
       }
       if (fixed.count(key)) {
-        ctx.error(v, kp, fmt::format("'{}' is both swept and fixed (params: or --param): drop one", key));
+        ctx.error(v, kp, fmt::format("'{}' is both swept and fixed (params: or {}): drop one", key, opt.params_origin));
         continue;
       }
       experiment::SweepAxis axis{key, {}};
@@ -332,7 +333,7 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
           primitives::Catalog c = spec.catalog;
           try {
             experiment::apply_override(r, c, key, *num);
-          } catch (const std::invalid_argument& e) {
+          } catch (const Error& e) {
             ctx.error(item, ip, e.what());
             return void(ok = false);
           }
@@ -390,7 +391,7 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
         if (base_ok) {
           try {
             experiment::apply_override(r, c, key, *num);
-          } catch (const std::invalid_argument& e) {
+          } catch (const Error& e) {
             ctx.error(v, kp, e.what()), good = false;
             continue;
           }

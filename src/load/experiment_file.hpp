@@ -16,8 +16,10 @@ namespace deixis::load {
 struct ExperimentOptions {
   std::string catalog_dir = "catalog";            // primitives.yaml, robots/
   std::string environments_dir = "environments";  // where bare environment names live
-  // Extra fixed overrides (deixis run --param), applied after the file's `params`.
+  // Extra fixed overrides, applied after the file's `params`; their problems
+  // are located at `params_origin` (the CLI: "--param").
   std::vector<std::pair<std::string, double>> params;
+  std::string params_origin = "overrides";
 };
 
 struct ExperimentCheck {

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "common/error.hpp"
 #include "load/yaml_reader.hpp"
 
 namespace deixis::load {
@@ -48,7 +49,7 @@ void read_tree(Ctx& ctx, const YAML::Node& n, const std::string& dotted, const s
       if (auto v = read_number(ctx, value, yp)) {
         try {
           robot::set_param(r, dp, *v);
-        } catch (const std::invalid_argument& e) {
+        } catch (const Error& e) {
           ctx.error(value, yp, e.what());
         }
       }

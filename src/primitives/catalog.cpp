@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "common/angles.hpp"
+#include "common/error.hpp"
 
 namespace deixis::primitives {
 
@@ -64,14 +65,14 @@ bool set_key(Params& p, const std::string& key, double value, std::string* error
 namespace {
 std::pair<Entry*, std::string> split(Catalog& c, const std::string& path) {
   const auto dot = path.find('.');
-  if (dot == std::string::npos) throw std::invalid_argument(fmt::format("unknown primitive parameter 'primitives.{}'", path));
+  if (dot == std::string::npos) throw bad_input(fmt::format("unknown primitive parameter 'primitives.{}'", path));
   auto it = c.primitives.find(path.substr(0, dot));
   if (it == c.primitives.end())
-    throw std::invalid_argument(fmt::format("unknown primitive '{}' in 'primitives.{}'", path.substr(0, dot), path));
+    throw bad_input(fmt::format("unknown primitive '{}' in 'primitives.{}'", path.substr(0, dot), path));
   const std::string key = path.substr(dot + 1);
   const auto keys = it->second.impl->keys();
   if (std::find(keys.begin(), keys.end(), key) == keys.end())
-    throw std::invalid_argument(fmt::format("primitive '{}' has no parameter '{}'", it->first, key));
+    throw bad_input(fmt::format("primitive '{}' has no parameter '{}'", it->first, key));
   return {&it->second, key};
 }
 }  // namespace
@@ -79,7 +80,7 @@ std::pair<Entry*, std::string> split(Catalog& c, const std::string& path) {
 void set_param(Catalog& c, const std::string& path, double value) {
   auto [e, key] = split(c, path);
   std::string err;
-  if (!set_key(e->params, key, value, &err)) throw std::invalid_argument(fmt::format("primitives.{}: {}", path, err));
+  if (!set_key(e->params, key, value, &err)) throw bad_input(fmt::format("primitives.{}: {}", path, err));
 }
 
 double get_param(const Catalog& c, const std::string& path) {
@@ -94,7 +95,7 @@ bool has_param(const Catalog& c, const std::string& path) {
     Catalog copy = c;
     split(copy, path);
     return true;
-  } catch (const std::invalid_argument&) {
+  } catch (const Error&) {
     return false;
   }
 }

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "common/angles.hpp"
+#include "common/error.hpp"
 
 namespace deixis::robot {
 
@@ -102,19 +103,19 @@ bool has_param(const std::string& path) {
 }
 
 void set_param(RobotProfile& p, const std::string& path, double value) {
-  if (!std::isfinite(value)) throw std::invalid_argument(fmt::format("robot.{}: value must be finite", path));
+  if (!std::isfinite(value)) throw bad_input(fmt::format("robot.{}: value must be finite", path));
   auto set_int = [&](int& field, int lo, int hi) {
     if (std::floor(value) != value || value < lo || value > hi)
-      throw std::invalid_argument(fmt::format("robot.{}: must be a whole number in [{}, {}], got {}", path, lo, hi, value));
+      throw bad_input(fmt::format("robot.{}: must be a whole number in [{}, {}], got {}", path, lo, hi, value));
     field = static_cast<int>(value);
   };
   if (path == "substeps") return set_int(p.substeps, 1, 1000);
   if (path == "camera.pixels") return set_int(p.camera.pixels, 2, 100000);
   if (path == "sonar.count") return set_int(p.sonar.count, 1, 64);
   const Entry* e = find(path);
-  if (!e) throw std::invalid_argument(fmt::format("unknown robot parameter 'robot.{}'", path));
+  if (!e) throw bad_input(fmt::format("unknown robot parameter 'robot.{}'", path));
   if (value < e->lo || value > e->hi)
-    throw std::invalid_argument(fmt::format("robot.{}: {} is out of range [{}, {}] {}", path, value, e->lo, e->hi, e->info.unit));
+    throw bad_input(fmt::format("robot.{}: {} is out of range [{}, {}] {}", path, value, e->lo, e->hi, e->info.unit));
   e->ref(p) = value * e->scale;
 }
 
@@ -123,7 +124,7 @@ double get_param(const RobotProfile& p, const std::string& path) {
   if (path == "camera.pixels") return p.camera.pixels;
   if (path == "sonar.count") return p.sonar.count;
   const Entry* e = find(path);
-  if (!e) throw std::invalid_argument(fmt::format("unknown robot parameter 'robot.{}'", path));
+  if (!e) throw bad_input(fmt::format("unknown robot parameter 'robot.{}'", path));
   RobotProfile copy = p;
   return e->ref(copy) / e->scale;
 }

@@ -22,6 +22,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "common/error.hpp"
 #include "common/utc.hpp"
 
 namespace deixis::run {
@@ -116,7 +117,7 @@ ProgressMode parse_progress_mode(const std::string& s) {
   if (s == "bar") return ProgressMode::bar;
   if (s == "log") return ProgressMode::log;
   if (s == "none") return ProgressMode::none;
-  throw std::invalid_argument(fmt::format("--progress must be auto, bar, log or none, got '{}'", s));
+  throw bad_input(fmt::format("progress mode must be auto, bar, log or none, got '{}'", s));
 }
 
 RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points,
@@ -127,7 +128,7 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   s.tasks_total = total_tasks;
   s.tasks_shard = tasks.size();
   s.threads = opt.threads > 0 ? opt.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  if (opt.max_attempts < 1) throw std::invalid_argument("--max-attempts must be >= 1");
+  if (opt.max_attempts < 1) throw contract_violation(fmt::format("RunOptions::max_attempts must be >= 1, got {}", opt.max_attempts));
 
   auto timed = [&](auto&& fn) {
     const auto ts = Clock::now();
@@ -175,7 +176,7 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
       const int a = attempts[t->id];
       auto r = failed_record(spec, points, *t, store::TaskStatus::crashed,
                              fmt::format("the process died during each of the {} runs that started this task "
-                                         "(a crash?); not retried (--max-attempts {})",
+                                         "(a crash?); not retried (max attempts {})",
                                          a, opt.max_attempts));
       r.attempts = a;
       recs.push_back(std::move(r));
@@ -408,11 +409,11 @@ std::optional<int> shard_number(const std::string& x) {
 
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  if (slash == std::string::npos) throw std::invalid_argument(fmt::format("--shard must be K/N, got '{}'", text));
+  if (slash == std::string::npos) throw bad_input(fmt::format("a shard must be K/N, got '{}'", text));
   const auto k = shard_number(text.substr(0, slash)), n = shard_number(text.substr(slash + 1));
   if (!k || !n || *n < 1 || *k >= *n)
-    throw std::invalid_argument(fmt::format("--shard must be K/N with 0 <= K < N, got '{}'", text));
-  return Shard{*k, *n, "--shard"};
+    throw bad_input(fmt::format("a shard must be K/N with 0 <= K < N, got '{}'", text));
+  return Shard{*k, *n, "K/N"};
 }
 
 Shard shard_from_environment(const std::function<const char*(const char*)>& getenv_fn) {
@@ -428,17 +429,17 @@ Shard shard_from_environment(const std::function<const char*(const char*)>& gete
     const std::string count = count_override.empty() ? get(count_name) : count_override;
     const char* cname = count_override.empty() ? count_name : "DEIXIS_SHARD_COUNT";
     if (count.empty())
-      throw std::invalid_argument(fmt::format("{} is set but {} is not: set it or pass --shard K/N", id_name, cname));
+      throw bad_input(fmt::format("{} is set but {} is not: set it or give the shard as K/N", id_name, cname));
     auto number = [&](const std::string& v, const char* name) {
       const auto n = shard_number(v);
-      if (!n) throw std::invalid_argument(fmt::format("{}='{}' is not a whole number", name, v));
+      if (!n) throw bad_input(fmt::format("{}='{}' is not a whole number", name, v));
       return *n;
     };
     const int k = number(id, id_name), c = number(count, cname);
     if (c < 1 || k >= c)
-      throw std::invalid_argument(fmt::format(
+      throw bad_input(fmt::format(
           "{}={} is not a shard of {}={} (shards are 0..N-1: number array tasks from 0, e.g. --array=0-{}; "
-          "when resubmitting part of an array set DEIXIS_SHARD_COUNT=N or pass --shard K/N)",
+          "when resubmitting part of an array set DEIXIS_SHARD_COUNT=N or give the shard as K/N)",
           id_name, k, cname, c, std::max(0, c - 1)));
     return Shard{k, c, id_name};
   };

@@ -26,7 +26,7 @@
 namespace deixis::run {
 
 enum class ProgressMode { automatic, bar, log, none };
-ProgressMode parse_progress_mode(const std::string& s);  // throws std::invalid_argument
+ProgressMode parse_progress_mode(const std::string& s);  // throws Error (bad_input)
 
 struct RunOptions {
   int threads = 0;            // compute threads; 0 = all cores
@@ -65,12 +65,12 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
 // SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT, OMPI_COMM_WORLD_RANK/OMPI_COMM_WORLD_SIZE,
 // JOB_COMPLETION_INDEX/DEIXIS_SHARD_COUNT; DEIXIS_SHARD_COUNT, when set, is the
 // count for all three (a resubmitted array task). K must be in 0..N-1.
-// Returns {0, 1} when none is set. Throws std::invalid_argument on inconsistent values.
+// Returns {0, 1} when none is set. Throws Error (bad_input) on inconsistent values.
 struct Shard {
   int index = 0, count = 1;
-  std::string source;  // "--shard", "SLURM_ARRAY_TASK_ID", ... or "" for none
+  std::string source;  // "K/N" (parse_shard; the CLI says "--shard"), "SLURM_ARRAY_TASK_ID", ... or "" for none
 };
 Shard shard_from_environment(const std::function<const char*(const char*)>& getenv_fn);
-Shard parse_shard(const std::string& text);  // "K/N"; throws std::invalid_argument
+Shard parse_shard(const std::string& text);  // "K/N"; throws Error (bad_input)
 
 }  // namespace deixis::run

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "common/csv.hpp"
+#include "common/error.hpp"
 #include "common/utc.hpp"
 #include "store/store_impl.hpp"
 
@@ -143,13 +144,13 @@ void merge_into(ResultStore& out, const std::vector<ResultStore>& ins, const std
 }  // namespace
 
 MergeStats merge_databases(const std::string& out, const std::vector<std::string>& inputs) {
-  if (inputs.empty()) throw std::invalid_argument("merge needs at least one input database");
+  if (inputs.empty()) throw bad_input("merge needs at least one input database");
   std::error_code ec;
   const bool out_exists = fs::exists(fs::symlink_status(out, ec));
   if (out_exists)
     for (const auto& in : inputs)
       if (fs::equivalent(out, in, ec))
-        throw std::invalid_argument(fmt::format("{}: is both the output and an input", out));
+        throw bad_input(fmt::format("{}: is both the output and an input", out));
 
   std::vector<ResultStore> ins;
   for (const auto& in : inputs) ins.push_back(ResultStore::open_read_only(in, /*verify=*/true));

@@ -19,6 +19,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "common/error.hpp"
 #include "common/hash.hpp"
 #include "common/utc.hpp"
 #include "common/version.hpp"
@@ -355,11 +356,11 @@ namespace {
 
 ExperimentMeta normalized(const ExperimentMeta& in) {
   ExperimentMeta m = in;
-  if (m.name.empty()) throw std::invalid_argument("experiment metadata without a name");
+  if (m.name.empty()) throw contract_violation("experiment metadata without a name");
   try {
     m.config_json = nlohmann::json::parse(in.config_json.empty() ? std::string("{}") : in.config_json).dump();
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(fmt::format("experiment '{}': config_json is not valid JSON: {}", m.name, e.what()));
+    throw contract_violation(fmt::format("experiment '{}': config_json is not valid JSON: {}", m.name, e.what()));
   }
   m.config_hash = hex64(stable_hash(m.config_json));
   if (m.code_version.empty()) m.code_version = code_version();
@@ -577,7 +578,7 @@ void ResultStore::Impl::load_meta() {
 }
 
 void ResultStore::Impl::insert_task(const TaskRecord& t, int attempts) {
-  if (t.task_id.empty()) throw std::invalid_argument(fmt::format("{}: a task record without a task_id", path));
+  if (t.task_id.empty()) throw contract_violation(fmt::format("{}: a task record without a task_id", path));
   auto& s = st(detail::insert_task_sql());
   int i = 0;
   for (const auto& c : detail::task_columns()) c.bind(s, ++i, t, attempts);
@@ -748,7 +749,7 @@ std::int64_t ResultStore::begin_run(const std::string& details_json) {
   try {
     details = nlohmann::json::parse(details_json.empty() ? std::string("{}") : details_json).dump();
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(fmt::format("run details are not valid JSON: {}", e.what()));
+    throw contract_violation(fmt::format("run details are not valid JSON: {}", e.what()));
   }
   auto& s = impl_->st(
       "INSERT INTO runs (started_utc, code_version, host, details_json, status) VALUES (?1, ?2, ?3, ?4, 'running')");

@@ -197,6 +197,13 @@ TEST_F(RunCommand, ShardDefaultsFromSlurmVariables) {
   EXPECT_NE(bad.err.find("DEIXIS_SHARD_COUNT"), std::string::npos) << bad.err;
 }
 
+TEST_F(RunCommand, ABadShardIsAUsageErrorNamingTheFlag) {
+  const auto r = deixis({"run", kSmoke, "--db", dir_ + "/s.db", "--progress", "none", "--shard", "2/2"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("deixis: --shard: ", 0), 0u) << r.err;  // the CLI names its flag, the library does not
+  EXPECT_EQ(r.err.find("--shard", 9), std::string::npos) << r.err;  // once
+}
+
 TEST_F(RunCommand, KilledPartwayAndResumedEqualsUninterrupted) {
   const std::string db = dir_ + "/killed.db";
   // Slow tasks down so that the kill lands mid-run.

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/error.hpp"
 #include "common/hash.hpp"
 #include "experiment/tasks.hpp"
 #include "load/experiment_file.hpp"
@@ -258,7 +259,7 @@ TEST_F(ExperimentTest, ShardsPartitionTheTasks) {
     EXPECT_EQ(all.size(), tasks.size()) << n;
     EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), tasks.size()) << n;
   }
-  EXPECT_THROW(experiment::in_shard(tasks[0], 2, 2), std::invalid_argument);
+  EXPECT_THROW(experiment::in_shard(tasks[0], 2, 2), deixis::Error);
 }
 
 TEST_F(ExperimentTest, BundledExperimentsLoad) {
@@ -367,6 +368,7 @@ TEST_F(ExperimentTest, EnvironmentsAreCheckedForTheRobotsRadius) {
 
 TEST_F(ExperimentTest, BadCommandLineParams) {
   opt_.params = {{"robot.nope", 1}};
+  opt_.params_origin = "--param";  // what the CLI names them
   auto c = check(kBase);
   EXPECT_FALSE(c.spec);
   ASSERT_FALSE(c.problems.empty());

@@ -1,5 +1,6 @@
 // Reference path of a disc: hand-computed lengths, reachability, clearance,
 // and a cross-check against an independent (brute-force, polygonal) method.
+#include "common/error.hpp"
 #include "geometry/free_space.hpp"
 
 #include <gtest/gtest.h>
@@ -233,11 +234,11 @@ TEST(FreeSpace, EndsWithoutRoomForTheDiscAreBlocked) {
 }
 
 TEST(FreeSpace, BadInputThrows) {
-  EXPECT_THROW(build_free_space(rect(0, 0, 1, 1), {}, 0.0), std::invalid_argument);
-  EXPECT_THROW(build_free_space(rect(0, 0, 1, 1), {}, -1.0), std::invalid_argument);
-  EXPECT_THROW(build_free_space(rect(0, 0, 1, 1), {}, std::nan("")), std::invalid_argument);
-  EXPECT_THROW(build_free_space({{0, 0}, {1, 0}}, {}, 0.1), std::invalid_argument);
-  EXPECT_THROW(build_free_space({{0, 0}, {1, 0}, {0, std::nan("")}}, {}, 0.1), std::invalid_argument);
+  EXPECT_THROW(build_free_space(rect(0, 0, 1, 1), {}, 0.0), deixis::Error);
+  EXPECT_THROW(build_free_space(rect(0, 0, 1, 1), {}, -1.0), deixis::Error);
+  EXPECT_THROW(build_free_space(rect(0, 0, 1, 1), {}, std::nan("")), deixis::Error);
+  EXPECT_THROW(build_free_space({{0, 0}, {1, 0}}, {}, 0.1), deixis::Error);
+  EXPECT_THROW(build_free_space({{0, 0}, {1, 0}, {0, std::nan("")}}, {}, 0.1), deixis::Error);
 }
 
 TEST(FreeSpace, OrientationOfTheInputRingsDoesNotMatter) {
@@ -504,9 +505,9 @@ TEST(Spl, AndersonFormula) {
   EXPECT_DOUBLE_EQ(spl(false, INFINITY, 3.0), 0.0);  // unreachable goal, failed episode
   EXPECT_DOUBLE_EQ(spl(true, 0.0, 0.0), 1.0);
   EXPECT_DOUBLE_EQ(spl(true, 0.0, 2.0), 0.0);
-  EXPECT_THROW(spl(true, INFINITY, 3.0), std::invalid_argument);
-  EXPECT_THROW(spl(true, std::nan(""), 3.0), std::invalid_argument);
-  EXPECT_THROW(spl(true, 3.0, -1.0), std::invalid_argument);
+  EXPECT_THROW(spl(true, INFINITY, 3.0), deixis::Error);
+  EXPECT_THROW(spl(true, std::nan(""), 3.0), deixis::Error);
+  EXPECT_THROW(spl(true, 3.0, -1.0), deixis::Error);
 }
 
 TEST(Spl, ExecutedReferencePathScoresOne) {

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "common/error.hpp"
 #include "common/angles.hpp"
 #include "robot/joint.hpp"
 #include "robot/profile.hpp"
@@ -158,9 +159,9 @@ TEST(JointProfile, SetParamByPath) {
   set_param(p, "joints.base.max_velocity_deg", 45);
   EXPECT_NEAR(p.base.max_velocity, deg2rad(45), 1e-15);
   EXPECT_NEAR(get_param(p, "joints.base.max_velocity_deg"), 45, 1e-12);
-  EXPECT_THROW(set_param(p, "joints.neck.rate", 1), std::invalid_argument);
-  EXPECT_THROW(set_param(p, "joints.head_pan.rate", -1), std::invalid_argument);
-  EXPECT_THROW(set_param(p, "sonar.count", 2.5), std::invalid_argument);
+  EXPECT_THROW(set_param(p, "joints.neck.rate", 1), deixis::Error);
+  EXPECT_THROW(set_param(p, "joints.head_pan.rate", -1), deixis::Error);
+  EXPECT_THROW(set_param(p, "sonar.count", 2.5), deixis::Error);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "common/error.hpp"
 #include "experiment/tasks.hpp"
 #include "load/environment_file.hpp"
 #include "load/experiment_file.hpp"
@@ -389,7 +390,7 @@ TEST(Shard, ParsesKOverN) {
   EXPECT_EQ(s.index, 2);
   EXPECT_EQ(s.count, 4);
   for (const char* bad : {"4/4", "1", "-1/2", "a/b", "1/0", "/2", "1/"})
-    EXPECT_THROW(run::parse_shard(bad), std::invalid_argument) << bad;
+    EXPECT_THROW(run::parse_shard(bad), deixis::Error) << bad;
 }
 
 TEST(Shard, DefaultsFromTheClusterEnvironment) {
@@ -416,9 +417,9 @@ TEST(Shard, DefaultsFromTheClusterEnvironment) {
   s = from({{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "1"}, {"DEIXIS_SHARD_COUNT", "4"}});
   EXPECT_EQ(s.index, 2);
   EXPECT_EQ(s.count, 4);
-  EXPECT_THROW(from({{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "1"}}), std::invalid_argument);
-  EXPECT_THROW(from({{"JOB_COMPLETION_INDEX", "1"}}), std::invalid_argument);
-  EXPECT_THROW(from({{"OMPI_COMM_WORLD_RANK", "x"}, {"OMPI_COMM_WORLD_SIZE", "2"}}), std::invalid_argument);
+  EXPECT_THROW(from({{"SLURM_ARRAY_TASK_ID", "2"}, {"SLURM_ARRAY_TASK_COUNT", "1"}}), deixis::Error);
+  EXPECT_THROW(from({{"JOB_COMPLETION_INDEX", "1"}}), deixis::Error);
+  EXPECT_THROW(from({{"OMPI_COMM_WORLD_RANK", "x"}, {"OMPI_COMM_WORLD_SIZE", "2"}}), deixis::Error);
 }
 
 }  // namespace

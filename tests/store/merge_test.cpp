@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/error.hpp"
 #include "store/merge.hpp"
 #include "store/result_store.hpp"
 #include "store/sample_records.hpp"
@@ -143,7 +144,7 @@ TEST(Merge, IntoAnExistingDatabaseOfTheSameExperiment) {
   EXPECT_EQ(stats.tasks_added, 1u);
   EXPECT_EQ(stats.tasks_duplicate, 1u);
   EXPECT_EQ(ResultStore::open_read_only(dir + "/out.db").summary().tasks, 2);
-  EXPECT_THROW(merge_databases(dir + "/out.db", {dir + "/out.db"}), std::invalid_argument);
+  EXPECT_THROW(merge_databases(dir + "/out.db", {dir + "/out.db"}), deixis::Error);
 }
 
 TEST(Merge, DifferentExperimentsAreRefused) {
