@@ -1,5 +1,5 @@
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(deixis ${app_srcs})
 target_include_directories(deixis PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(deixis PRIVATE deixis_core CLI11::CLI11 nlohmann_json::nlohmann_json spdlog::spdlog)
+target_link_libraries(deixis PRIVATE deixis_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(deixis PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
