@@ -149,12 +149,68 @@ struct EnvEntry {
   std::string path; // its key path
 };
 
-void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const ExperimentOptions& opt,
-               experiment::Spec& spec) {
-  MapReader m(ctx, root, "$");
-  spec.catalog_dir = opt.catalog_dir;
+// Reads an experiment file one section at a time, in the order the checks
+// need: the catalog and the robot first (everything else is checked against
+// them), then the fixed parameters, the sweep and the variants, then the
+// environments, validated for the largest robot radius those make.
+class SpecReader {
+ public:
+  SpecReader(Ctx& ctx, const YAML::Node& root, const ExperimentOptions& opt, experiment::Spec& spec)
+      : ctx(ctx), root(root), m(ctx, root, "$"), opt(opt), spec(spec) {}
 
-  // --- name
+  void read(const std::string& stem) {
+    spec.catalog_dir = opt.catalog_dir;
+    read_name(stem);
+    read_catalog();
+    read_robot();
+    read_primitive_sets();
+    read_counts();
+    read_file_params();
+    read_option_params();
+    read_sweep();
+    read_variants();
+    resolve_environments(read_environment_files());
+    read_pair_ids("starts", true, spec.starts);  // optional restriction of pairs
+    read_pair_ids("goals", false, spec.goals);
+    m.finish();
+  }
+
+ private:
+  void read_name(const std::string& stem);
+  void read_catalog();
+  void read_robot();
+  void read_primitive_sets();
+  void read_counts();          // repetitions, seed, traces, planner, episode
+  void read_file_params();     // params: fixed overrides
+  void read_option_params();   // ExperimentOptions::params, after the file's
+  void read_sweep();           // a grid of values per parameter path
+  void read_variants();        // explicit points (combinations a grid cannot express)
+  std::vector<EnvEntry> read_environment_files();  // names, paths and globs
+  void resolve_environments(const std::vector<EnvEntry>& files);
+  void read_pair_ids(const std::string& key, bool starts, std::vector<std::string>& out);
+
+  // Why a parameter path is unknown (with a hint), or "".
+  std::string check_path(const std::string& path) const {
+    if (!have_catalog) return "";
+    auto why = experiment::check_override_path(spec.catalog, path);
+    return why.empty() ? why : why + suggest(path, known_paths);
+  }
+
+  Ctx& ctx;
+  const YAML::Node& root;
+  MapReader m;
+  const ExperimentOptions& opt;
+  experiment::Spec& spec;
+
+  std::string cat_file;                  // the catalog's primitives.yaml
+  bool have_catalog = false, have_robot = false;
+  bool base_ok = false;                  // both: overrides can be tried on them
+  std::vector<std::string> known_paths;  // the catalog's parameter paths (hints)
+  std::set<std::string> fixed;           // paths fixed by params (file or options)
+  std::set<double> radii;                // m: every robot radius the experiment makes
+};
+
+void SpecReader::read_name(const std::string& stem) {
   spec.name = stem;
   if (auto n = m.get("name", false)) {
     if (auto s = read_string(ctx, *n, "$.name")) {
@@ -167,18 +223,20 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
     ctx.error(root, "$", fmt::format("the file name '{}' is not a valid experiment name: add a name: key", stem));
   }
   spec.description = string_field(m, "description", false).value_or("");
+}
 
-  // --- catalog and robot (everything else is checked against them)
-  const std::string cat_file = opt.catalog_dir + "/primitives.yaml";
+void SpecReader::read_catalog() {
+  cat_file = opt.catalog_dir + "/primitives.yaml";
   auto cat = check_primitive_catalog_file(cat_file);
   for (auto& d : cat.problems) ctx.diagnostics().push_back(d);
-  const bool have_catalog = cat.catalog.has_value();
+  have_catalog = cat.catalog.has_value();
   if (have_catalog) {
     spec.catalog = std::move(*cat.catalog);
     spec.catalog_file_hash = file_hash_hex(cat_file);
   }
+}
 
-  bool have_robot = false;
+void SpecReader::read_robot() {
   spec.robot = "crisman1993";
   std::optional<YAML::Node> robot_node = m.get("robot", false);
   if (robot_node) {
@@ -206,8 +264,10 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
       }
     }
   }
-  const bool base_ok = have_catalog && have_robot;
+  base_ok = have_catalog && have_robot;
+}
 
+void SpecReader::read_primitive_sets() {
   // --- primitive sets
   if (auto n = m.get("primitive_sets", true)) {
     if (auto list = read_string_list(ctx, *n, "$.primitive_sets")) {
@@ -225,7 +285,9 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
       }
     }
   }
+}
 
+void SpecReader::read_counts() {
   // --- counts and bounds
   if (auto n = m.get("repetitions", false))
     if (auto v = int_in(ctx, *n, "$.repetitions", 1, kMaxRepetitions)) spec.repetitions = static_cast<int>(*v);
@@ -247,16 +309,10 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
       if (auto v = int_in(ctx, *x, "$.episode.max_steps", 1, 1000000000)) spec.episode.max_steps = static_cast<std::uint64_t>(*v);
     p.finish();
   }
+}
 
-  // --- fixed overrides: the file's, then the command line's
-  std::vector<std::string> known_paths;
+void SpecReader::read_file_params() {
   if (have_catalog) known_paths = experiment::known_paths(spec.catalog);
-  auto check_path = [&](const std::string& path) -> std::string {
-    if (!have_catalog) return "";
-    auto why = experiment::check_override_path(spec.catalog, path);
-    return why.empty() ? why : why + suggest(path, known_paths);
-  };
-  std::set<std::string> fixed;
   if (auto n = m.get("params", false)) {
     MapReader p(ctx, *n, "$.params");
     for (const auto& [key, v] : p.entries()) {
@@ -281,6 +337,9 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
     }
     p.finish();
   }
+}
+
+void SpecReader::read_option_params() {
   for (const auto& [key, value] : opt.params) {
     if (auto why = check_path(key); !why.empty()) {
       ctx.diagnostics().push_back({opt.params_origin, 0, 0, key, why});
@@ -297,9 +356,9 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
     spec.params.emplace_back(key, value);
     fixed.insert(key);
   }
+}
 
-  // --- sweep
-  std::set<double> radii;
+void SpecReader::read_sweep() {
   if (have_robot) radii.insert(spec.robot_profile.radius);
   if (auto n = m.get("sweep", false)) {
     MapReader p(ctx, *n, "$.sweep");
@@ -356,8 +415,9 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
     }
     p.finish();
   }
+}
 
-  // --- variants: explicit points (parameter combinations a grid cannot express)
+void SpecReader::read_variants() {
   if (auto n = m.get("variants", false)) {
     std::set<std::string> swept;
     for (const auto& a : spec.sweep) swept.insert(a.path);
@@ -423,8 +483,9 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
     });
     if (ok && n->size() == 0) ctx.error(*n, "$.variants", "an empty variants list: give at least one, or remove variants:");
   }
+}
 
-  // --- environments: names, paths and globs
+std::vector<EnvEntry> SpecReader::read_environment_files() {
   std::vector<EnvEntry> files;
   if (auto n = m.get("environments", true)) {
     std::set<std::string> seen_files;
@@ -467,7 +528,11 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
     });
     if (ok && n->size() == 0) ctx.error(*n, "$.environments", "list at least one environment");
   }
-  // Each environment checked for the experiment's robot (the largest swept radius).
+  return files;
+}
+
+// Each environment checked for the experiment's robot (the largest radius).
+void SpecReader::resolve_environments(const std::vector<EnvEntry>& files) {
   const double radius = radii.empty() ? world::ValidationOptions{}.robot_radius : *radii.rbegin();
   std::map<std::string, std::string> names;  // environment name -> file
   for (const auto& f : files) {
@@ -488,40 +553,36 @@ void read_spec(Ctx& ctx, const YAML::Node& root, const std::string& stem, const 
     }
     spec.environments.push_back(std::move(*c.env));
   }
+}
 
-  // --- optional restriction of pairs
-  auto read_ids = [&](const std::string& key, bool starts, std::vector<std::string>& out) {
-    auto n = m.get(key, false);
-    if (!n) return;
-    auto list = read_string_list(ctx, *n, "$." + key);
-    if (!list) return;
-    if (list->empty()) ctx.error(*n, "$." + key, fmt::format("an empty {} list selects nothing: remove it to keep all", key));
-    std::set<std::string> seen;
-    for (size_t i = 0; i < list->size(); ++i) {
-      const auto& id = (*list)[i];
-      const std::string ip = fmt::format("$.{}[{}]", key, i);
-      if (!seen.insert(id).second) {
-        ctx.error((*n)[i], ip, fmt::format("'{}' is listed twice", id));
-        continue;
-      }
-      std::vector<std::string> known;
-      bool found = false;
-      for (const auto& e : spec.environments) {
-        if (starts) {
-          for (const auto& s : e.starts) known.push_back(s.id), found = found || s.id == id;
-        } else {
-          for (const auto& g : e.goals) known.push_back(g.id), found = found || g.id == id;
-        }
-      }
-      if (!found && !spec.environments.empty())
-        ctx.error((*n)[i], ip, fmt::format("no environment of this experiment has a {} '{}'{}",
-                                           starts ? "start" : "goal", id, suggest(id, known)));
-      out.push_back(id);
+void SpecReader::read_pair_ids(const std::string& key, bool starts, std::vector<std::string>& out) {
+  auto n = m.get(key, false);
+  if (!n) return;
+  auto list = read_string_list(ctx, *n, "$." + key);
+  if (!list) return;
+  if (list->empty()) ctx.error(*n, "$." + key, fmt::format("an empty {} list selects nothing: remove it to keep all", key));
+  std::set<std::string> seen;
+  for (size_t i = 0; i < list->size(); ++i) {
+    const auto& id = (*list)[i];
+    const std::string ip = fmt::format("$.{}[{}]", key, i);
+    if (!seen.insert(id).second) {
+      ctx.error((*n)[i], ip, fmt::format("'{}' is listed twice", id));
+      continue;
     }
-  };
-  read_ids("starts", true, spec.starts);
-  read_ids("goals", false, spec.goals);
-  m.finish();
+    std::vector<std::string> known;
+    bool found = false;
+    for (const auto& e : spec.environments) {
+      if (starts) {
+        for (const auto& s : e.starts) known.push_back(s.id), found = found || s.id == id;
+      } else {
+        for (const auto& g : e.goals) known.push_back(g.id), found = found || g.id == id;
+      }
+    }
+    if (!found && !spec.environments.empty())
+      ctx.error((*n)[i], ip, fmt::format("no environment of this experiment has a {} '{}'{}",
+                                         starts ? "start" : "goal", id, suggest(id, known)));
+    out.push_back(id);
+  }
 }
 
 ExperimentCheck finish(Ctx& ctx, std::optional<YAML::Node> root, const std::string& stem, const std::string& file,
@@ -530,7 +591,7 @@ ExperimentCheck finish(Ctx& ctx, std::optional<YAML::Node> root, const std::stri
   if (root) {
     experiment::Spec spec;
     spec.source_file = file;
-    read_spec(ctx, *root, stem, opt, spec);
+    SpecReader(ctx, *root, opt, spec).read(stem);
     if (!ctx.failed()) {
       try {
         const auto points = experiment::sweep_points(spec);
