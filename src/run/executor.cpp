@@ -148,6 +148,85 @@ store::TaskRecord failed_record(const experiment::Spec& spec, const std::vector<
   return rec;
 }
 
+namespace {
+
+// The stored summary of a plan (its wall time is the caller's).
+store::PlanInfo plan_info(const plan::Plan& plan, const world::Environment& env) {
+  store::PlanInfo pi;
+  pi.status = plan::to_string(plan.status);
+  pi.detail = plan.detail;
+  pi.commands = format::commands_json(plan.commands);
+  pi.words = plan.commands.empty() ? "" : plan::plan_in_words(plan.commands, env);
+  pi.n_commands = static_cast<int>(plan.commands.size());
+  pi.reference_length_m = plan.reference_length_m;
+  pi.nominal_path_length_m = plan.nominal_path_length_m;
+  pi.expansions = plan.expansions;
+  pi.sim_steps = plan.sim_steps;
+  pi.cache_hits = plan.cache_hits;
+  pi.cache_misses = plan.cache_misses;
+  pi.budget = plan.budget;
+  pi.best_distance_m = plan.best_distance_m;
+  pi.max_commands = plan.max_commands;
+  pi.candidates = plan.candidates;
+  pi.rollouts = plan.rollouts;
+  pi.rollout_steps = plan.rollout_steps;
+  pi.validation_runs = found_runs(plan);
+  pi.validation_successes = plan.status == plan::Status::found ? plan.validation.successes : 0;
+  pi.success_lb = plan.status == plan::Status::found ? plan.validation.lower : -1;
+  pi.accepted = plan.status == plan::Status::found && plan.validation.accepted;
+  return pi;
+}
+
+// A repetition of a pair without a plan: the plan's status is its outcome.
+store::EpisodeRow unplanned_row(const experiment::Task& t, const world::Start& start, const plan::Plan& plan, int rep) {
+  store::EpisodeRow row;
+  row.repetition = rep;
+  row.seed = experiment::repetition_seed(t.pair_id, rep);
+  row.reference_length_m = plan.reference_length_m;
+  row.success = false;
+  row.outcome = std::string(plan::to_string(plan.status));
+  row.detail = plan.detail;
+  row.final_x = start.at.x();
+  row.final_y = start.at.y();
+  return row;
+}
+
+// One execution of a found plan under noise, seeded by the pair and the
+// repetition (not the set); its trace, when kept, goes to rec.
+store::EpisodeRow run_repetition(const sim::Simulator& sim, const experiment::Spec& spec, const experiment::Task& t,
+                                 const world::Start& start, const world::Goal& goal, const plan::Plan& plan, int rep,
+                                 store::TaskRecord& rec) {
+  const int n = static_cast<int>(plan.commands.size());
+  store::EpisodeRow row;
+  row.repetition = rep;
+  row.seed = experiment::repetition_seed(t.pair_id, rep);
+  row.reference_length_m = plan.reference_length_m;
+  sim::Options opt;
+  opt.noise = true;
+  opt.seed = row.seed;
+  opt.trace = rep < spec.traces;
+  opt.max_steps = spec.episode.max_steps;
+  opt.max_time = spec.episode.max_time_s;
+  const auto r = sim.run(sim::start_state(start), plan.commands, opt, &goal);
+  row.success = r.outcome == sim::Outcome::reached;
+  row.outcome = std::string(sim::to_string(r.outcome));
+  row.detail = r.detail;
+  row.commands_completed = r.commands_completed;
+  const bool ran_all = r.outcome == sim::Outcome::reached || r.outcome == sim::Outcome::missed_goal;
+  row.commands_issued = ran_all ? n : std::min(n, r.commands_completed + 1);
+  row.path_length_m = r.path_length_m;
+  row.spl = geo::spl(row.success, plan.reference_length_m, r.path_length_m);
+  row.sim_time_s = r.sim_time_s;
+  row.min_clearance_m = r.min_clearance_m;
+  row.steps = r.steps;
+  row.final_x = r.final_state.x;
+  row.final_y = r.final_state.y;
+  if (opt.trace) rec.traces.emplace_back(rep, trace_points(r.trace));
+  return row;
+}
+
+}  // namespace
+
 store::TaskRecord Executor::run(const experiment::Task& t) {
   const auto t0 = Clock::now();
   store::TaskRecord rec;
@@ -176,68 +255,13 @@ store::TaskRecord Executor::run(const experiment::Task& t) {
     const auto tp = Clock::now();
     const plan::Plan plan = g.planner->plan(*start, *goal, *set, t.pair_hash);
     auto& pi = rec.plan;
-    pi.status = plan::to_string(plan.status);
-    pi.detail = plan.detail;
-    pi.commands = format::commands_json(plan.commands);
-    pi.words = plan.commands.empty() ? "" : plan::plan_in_words(plan.commands, env);
-    pi.n_commands = static_cast<int>(plan.commands.size());
-    pi.reference_length_m = plan.reference_length_m;
-    pi.nominal_path_length_m = plan.nominal_path_length_m;
-    pi.expansions = plan.expansions;
-    pi.sim_steps = plan.sim_steps;
-    pi.cache_hits = plan.cache_hits;
-    pi.cache_misses = plan.cache_misses;
-    pi.budget = plan.budget;
-    pi.best_distance_m = plan.best_distance_m;
-    pi.max_commands = plan.max_commands;
-    pi.candidates = plan.candidates;
-    pi.rollouts = plan.rollouts;
-    pi.rollout_steps = plan.rollout_steps;
-    pi.validation_runs = found_runs(plan);
-    pi.validation_successes = plan.status == plan::Status::found ? plan.validation.successes : 0;
-    pi.success_lb = plan.status == plan::Status::found ? plan.validation.lower : -1;
-    pi.accepted = plan.status == plan::Status::found && plan.validation.accepted;
+    pi = plan_info(plan, env);
     pi.plan_wall_s = seconds_since(tp);
 
-    const bool found = plan.status == plan::Status::found;
-    const int n = static_cast<int>(plan.commands.size());
-    for (int rep = 0; rep < spec_.repetitions; ++rep) {
-      store::EpisodeRow row;
-      row.repetition = rep;
-      row.seed = experiment::repetition_seed(t.pair_id, rep);
-      row.reference_length_m = plan.reference_length_m;
-      if (!found) {
-        row.success = false;
-        row.outcome = pi.status;
-        row.detail = plan.detail;
-        row.final_x = start->at.x();
-        row.final_y = start->at.y();
-        rec.episodes.push_back(std::move(row));
-        continue;
-      }
-      sim::Options opt;
-      opt.noise = true;
-      opt.seed = row.seed;
-      opt.trace = rep < spec_.traces;
-      opt.max_steps = spec_.episode.max_steps;
-      opt.max_time = spec_.episode.max_time_s;
-      const auto r = g.sim->run(sim::start_state(*start), plan.commands, opt, goal);
-      row.success = r.outcome == sim::Outcome::reached;
-      row.outcome = std::string(sim::to_string(r.outcome));
-      row.detail = r.detail;
-      row.commands_completed = r.commands_completed;
-      const bool ran_all = r.outcome == sim::Outcome::reached || r.outcome == sim::Outcome::missed_goal;
-      row.commands_issued = ran_all ? n : std::min(n, r.commands_completed + 1);
-      row.path_length_m = r.path_length_m;
-      row.spl = geo::spl(row.success, plan.reference_length_m, r.path_length_m);
-      row.sim_time_s = r.sim_time_s;
-      row.min_clearance_m = r.min_clearance_m;
-      row.steps = r.steps;
-      row.final_x = r.final_state.x;
-      row.final_y = r.final_state.y;
-      if (opt.trace) rec.traces.emplace_back(rep, trace_points(r.trace));
-      rec.episodes.push_back(std::move(row));
-    }
+    for (int rep = 0; rep < spec_.repetitions; ++rep)
+      rec.episodes.push_back(plan.status == plan::Status::found
+                                 ? run_repetition(*g.sim, spec_, t, *start, *goal, plan, rep, rec)
+                                 : unplanned_row(t, *start, plan, rep));
     rec.status = store::TaskStatus::done;
   } catch (const std::exception& e) {
     rec = failed_record(spec_, points_, t, store::TaskStatus::error, e.what());
