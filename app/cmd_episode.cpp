@@ -48,6 +48,48 @@ std::string trace_csv(const std::vector<sim::TraceRow>& rows) {
   return out;
 }
 
+// The episode drawn on the map: its path, a robot outline every second, and
+// a marker where each command began.
+render::SvgPath episode_path(const sim::EpisodeResult& r, const std::vector<sim::Command>& cmds, double robot_radius) {
+  render::SvgPath path;
+  for (const auto& row : r.trace) path.points.emplace_back(row.x, row.y);
+  path.points.emplace_back(r.final_state.x, r.final_state.y);
+  const double every = 1.0;  // s between robot outlines
+  double next = 0;
+  for (const auto& row : r.trace)
+    if (row.t >= next) {
+      path.poses_xy.emplace_back(row.x, row.y);
+      path.poses_heading.push_back(row.heading);
+      next = row.t + every;
+    }
+  path.robot_radius = robot_radius;
+  path.markers = r.command_starts;
+  for (const auto& c : cmds) path.marker_titles.push_back(sim::to_string(c));
+  return path;
+}
+
+// episode --json: what the planner found (with --set).
+void add_plan_fields(nlohmann::json& j, const plan::Plan& p, const std::vector<sim::Command>& cmds,
+                     const world::Environment& env, bool success, double path_length_m) {
+  j["plan_found"] = p.status == plan::Status::found;
+  j["plan_status"] = plan::to_string(p.status);
+  j["plan_detail"] = p.detail;
+  j["plan_words"] = plan::plan_in_words(cmds, env);
+  j["reference_length_m"] = p.reference_length_m;
+  j["spl"] = geo::spl(success, p.reference_length_m, path_length_m);
+  j["plan_expansions"] = p.expansions;
+  j["plan_budget"] = p.budget;
+  j["plan_best_distance_m"] = p.best_distance_m;
+  j["plan_max_commands"] = p.max_commands;
+  j["plan_candidates"] = p.candidates;
+  j["plan_rollouts"] = p.rollouts;
+  j["plan_sim_steps"] = p.sim_steps;
+  j["plan_validation_runs"] = p.validation.runs;
+  j["plan_validation_successes"] = p.validation.successes;
+  j["plan_success_lb"] = p.validation.lower;
+  j["plan_accepted"] = p.validation.accepted;
+}
+
 int run_episode(const EpisodeArgs& a) {
   const auto env = load::load_environment(a.env);
   auto robot = load::load_robot(load::robot_path(a.robot, a.catalog_dir));
@@ -99,21 +141,7 @@ int run_episode(const EpisodeArgs& a) {
 
   if (!a.trace.empty()) write_file_atomic(a.trace, trace_csv(r.trace));
   if (!a.svg.empty()) {
-    render::SvgPath path;
-    for (const auto& row : r.trace) path.points.emplace_back(row.x, row.y);
-    path.points.emplace_back(r.final_state.x, r.final_state.y);
-    const double every = 1.0;  // s between robot outlines
-    double next = 0;
-    for (const auto& row : r.trace)
-      if (row.t >= next) {
-        path.poses_xy.emplace_back(row.x, row.y);
-        path.poses_heading.push_back(row.heading);
-        next = row.t + every;
-      }
-    path.robot_radius = robot.radius;
-    path.markers = r.command_starts;
-    for (const auto& c : cmds) path.marker_titles.push_back(sim::to_string(c));
-    write_file_atomic(a.svg, render::svg_map(env, {}, {path}));
+    write_file_atomic(a.svg, render::svg_map(env, {}, {episode_path(r, cmds, robot.radius)}));
   }
   const bool plan_ok = !planned || planned->status == plan::Status::found;
   const bool success = plan_ok && r.outcome == sim::Outcome::reached;
@@ -132,23 +160,7 @@ int run_episode(const EpisodeArgs& a) {
     j["commands"] = format::to_json(cmds);
     if (planned) {
       j["set"] = a.set;
-      j["plan_found"] = planned->status == plan::Status::found;
-      j["plan_status"] = plan::to_string(planned->status);
-      j["plan_detail"] = planned->detail;
-      j["plan_words"] = plan::plan_in_words(cmds, env);
-      j["reference_length_m"] = planned->reference_length_m;
-      j["spl"] = geo::spl(success, planned->reference_length_m, r.path_length_m);
-      j["plan_expansions"] = planned->expansions;
-      j["plan_budget"] = planned->budget;
-      j["plan_best_distance_m"] = planned->best_distance_m;
-      j["plan_max_commands"] = planned->max_commands;
-      j["plan_candidates"] = planned->candidates;
-      j["plan_rollouts"] = planned->rollouts;
-      j["plan_sim_steps"] = planned->sim_steps;
-      j["plan_validation_runs"] = planned->validation.runs;
-      j["plan_validation_successes"] = planned->validation.successes;
-      j["plan_success_lb"] = planned->validation.lower;
-      j["plan_accepted"] = planned->validation.accepted;
+      add_plan_fields(j, *planned, cmds, env, success, r.path_length_m);
     }
     j["commands_completed"] = r.commands_completed;
     j["sim_time_s"] = r.sim_time_s;

@@ -110,6 +110,46 @@ void print_table(const store::ResultStore& db) {
               "- as successes; success: all executions; plan_ok: executions of found plans)\n");
 }
 
+// The run's record in the store (runs.details): what was asked for.
+nlohmann::json run_details(const experiment::Spec& spec, const run::Shard& shard, const RunArgs& a) {
+  return nlohmann::json{{"experiment_file", spec.source_file},
+                        {"experiment_hash", spec.file_hash},
+                        {"shard", fmt::format("{}/{}", shard.index, shard.count)},
+                        {"shard_source", shard.source},
+                        {"threads", a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency())},
+                        {"params", a.params},
+                        {"max_attempts", a.max_attempts},
+                        {"pid", static_cast<long>(getpid())}};
+}
+
+// --summary-json: the run's statistics.
+nlohmann::json summary_json(const experiment::Spec& spec, const std::string& db_path, const run::Shard& shard,
+                            const run::RunSummary& sum) {
+  const double steps_per_s = sum.wall_s > 0 ? sum.sim_steps / sum.wall_s : 0;
+  return nlohmann::json{{"experiment", spec.name},
+                        {"db", db_path},
+                        {"shard", fmt::format("{}/{}", shard.index, shard.count)},
+                        {"threads", sum.threads},
+                        {"tasks", sum.ran},
+                        {"tasks_total", sum.tasks_total},
+                        {"tasks_shard", sum.tasks_shard},
+                        {"tasks_skipped", sum.skipped},
+                        {"tasks_done", sum.done},
+                        {"tasks_failed", sum.failed},
+                        {"tasks_crashed", sum.crashed},
+                        {"tasks_unstarted", sum.unstarted},
+                        {"episodes", sum.episodes},
+                        {"sim_steps", sum.sim_steps},
+                        {"planning_steps", sum.planning_steps},
+                        {"execution_steps", sum.execution_steps},
+                        {"wall_s", sum.wall_s},
+                        {"steps_per_s", steps_per_s},
+                        {"planning_s", sum.planning_s},
+                        {"execution_s", sum.execution_s},
+                        {"storage_s", sum.storage_s},
+                        {"interrupted", sum.interrupted}};
+}
+
 int run_experiment(const RunArgs& a) {
   load::ExperimentOptions lo;
   lo.catalog_dir = a.catalog_dir;
@@ -152,15 +192,7 @@ int run_experiment(const RunArgs& a) {
   ro.threads = a.threads;
   ro.max_attempts = a.max_attempts;
   ro.progress = run::parse_progress_mode(a.progress);
-  nlohmann::json details{{"experiment_file", spec.source_file},
-                         {"experiment_hash", spec.file_hash},
-                         {"shard", fmt::format("{}/{}", shard.index, shard.count)},
-                         {"shard_source", shard.source},
-                         {"threads", a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency())},
-                         {"params", a.params},
-                         {"max_attempts", a.max_attempts},
-                         {"pid", static_cast<long>(getpid())}};
-  db.begin_run(details.dump());
+  db.begin_run(run_details(spec, shard, a).dump());
   install_stop_handlers();
 
   run::Executor executor(spec, points, test_hooks_from_environment());
@@ -178,30 +210,7 @@ int run_experiment(const RunArgs& a) {
   db.end_run(sum.interrupted ? "interrupted" : "finished");
 
   if (!a.summary_json.empty()) {
-    const double steps_per_s = sum.wall_s > 0 ? sum.sim_steps / sum.wall_s : 0;
-    nlohmann::json j{{"experiment", spec.name},
-                     {"db", db_path},
-                     {"shard", fmt::format("{}/{}", shard.index, shard.count)},
-                     {"threads", sum.threads},
-                     {"tasks", sum.ran},
-                     {"tasks_total", sum.tasks_total},
-                     {"tasks_shard", sum.tasks_shard},
-                     {"tasks_skipped", sum.skipped},
-                     {"tasks_done", sum.done},
-                     {"tasks_failed", sum.failed},
-                     {"tasks_crashed", sum.crashed},
-                     {"tasks_unstarted", sum.unstarted},
-                     {"episodes", sum.episodes},
-                     {"sim_steps", sum.sim_steps},
-                     {"planning_steps", sum.planning_steps},
-                     {"execution_steps", sum.execution_steps},
-                     {"wall_s", sum.wall_s},
-                     {"steps_per_s", steps_per_s},
-                     {"planning_s", sum.planning_s},
-                     {"execution_s", sum.execution_s},
-                     {"storage_s", sum.storage_s},
-                     {"interrupted", sum.interrupted}};
-    write_file_atomic(a.summary_json, j.dump(2) + "\n");
+    write_file_atomic(a.summary_json, summary_json(spec, db_path, shard, sum).dump(2) + "\n");
   }
 
   std::printf("%s: %zu of %zu tasks in shard %d/%d; this run: %zu done, %zu failed, %zu crashed, %zu skipped "
