@@ -220,6 +220,9 @@ const char* to_string(PathStatus s) {
   return "?";
 }
 
+// Long (about 130 lines): the tangent graph's construction steps (corners,
+// crowded corners, bitangents, renumbering, arcs, adjacency) in order, each
+// commented; they share the node and leg lists being built.
 FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstacles, double radius) {
   if (!(radius > 0) || !std::isfinite(radius))
     throw contract_violation("build_free_space: radius must be > 0 and finite, got " + std::to_string(radius));
@@ -355,6 +358,9 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
 
 namespace {
 
+// Long (about 150 lines): attaching query points, the extra legs and arcs,
+// and the search share index arithmetic over one id space (base nodes,
+// then query nodes); the hot loop stays in one place with plain doubles.
 // A query: the base graph plus the query points (starts, then goals) with
 // their tangent points, each attached once; then one Dijkstra per start (A*
 // for a lone pair). Query points are sinks: a path never runs through another.

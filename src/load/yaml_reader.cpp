@@ -76,6 +76,9 @@ bool valid_utf8(const std::string& s) {
   return true;
 }
 
+// Long (about 140 lines): one character-level state machine (indentation,
+// quotes, flow nesting, comments, block scalars); its states do not split
+// into independent pieces. Fuzzed (fuzz/, tests/load/fuzz_findings_test.cpp).
 // Tabs in indentation and runaway nesting are reported before yaml-cpp sees the text.
 bool prescan(Ctx& ctx, const std::string& text) {
   int line = 1, col = 1, depth = 0;

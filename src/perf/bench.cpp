@@ -125,6 +125,8 @@ world::Environment generated_field(int walls, unsigned seed) {
   return env;
 }
 
+// Long (about 140 lines): the benchmark's fixed sequence of measurements,
+// each a commented block whose numbers land in one BenchResult.
 BenchResult run_bench(const BenchOptions& opt) {
   BenchResult out;
   auto log = [&](const std::string& s) {

@@ -269,6 +269,9 @@ ResultSet load_result_set(const std::string& path) {
   throw CompareError(fmt::format("{}: neither a deixis results database nor an episodes.csv", path));
 }
 
+// Long (about 160 lines): match the common episodes, group them by pair and
+// scenario, then the rates and tests per group; the steps share the matched
+// tables. A split along those steps is a candidate for later.
 CompareResult compare(const ResultSet& base, const ResultSet& current, const CompareOptions& opt) {
   CompareResult r;
   r.base_source = base.source;
@@ -490,6 +493,7 @@ std::string compare_text(const CompareResult& r) {
   return o;
 }
 
+// Long (about 80 lines): one HTML page, written in page order.
 std::string compare_html(const CompareResult& r) {
   auto e = [](const std::string& s) { return html_escape(s); };
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>deixis compare</title>\n"

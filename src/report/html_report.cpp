@@ -227,6 +227,9 @@ class Builder {
     return l && !l->label.empty() ? l->label : id;
   }
 
+  // Long (about 160 lines) on purpose: the report's one pass over the store
+  // (tasks stream by once, traces thinned as they come); splitting it means
+  // passing its per-task state between pieces. A candidate for a later split.
   void gather() {
     meta_ = db_.meta();
     summary_ = db_.summary();
@@ -406,6 +409,7 @@ class Builder {
     return h;
   }
 
+  // Long (about 90 lines): one HTML section, written in page order.
   std::string summary_html() const {
     std::string h = "<section id=\"summary\">\n<h2>Summary</h2>\n<dl class=\"facts\">\n";
     auto fact = [&h](const std::string& k, const std::string& v) {
@@ -1044,6 +1048,8 @@ class Builder {
 
   // ---------- data for the charts and the interactive parts ----------
 
+  // Long (about 150 lines): a flat list of the page's data blocks, each a
+  // few lines; read top to bottom, they mirror report.js's reads.
   json data_json() const {
     json d;
     d["experiment"] = meta_.name;
@@ -1198,6 +1204,7 @@ class Builder {
     return d;
   }
 
+  // Long (about 80 lines): the sweep parameters' table, one block per measure.
   json params_json() const {
     json out = json::array();
     if (!swept()) return out;

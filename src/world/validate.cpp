@@ -107,6 +107,9 @@ void check_ids(const std::vector<T>& v, const std::string& kind, Diagnostics& ou
 
 }  // namespace
 
+// Long (about 85 lines): one check after another (polygons, then the
+// placement of landmarks, moving targets, starts and goals), each a short
+// loop; the diagnostics come out in this order.
 Diagnostics validate(const Environment& env, const ValidationOptions& opt) {
   Diagnostics out;
   auto err = [&](std::string path, std::string msg) { out.push_back({"", 0, 0, std::move(path), std::move(msg)}); };
