@@ -447,10 +447,20 @@ void create_file(const std::string& path, const ExperimentMeta& m, const std::st
   if (!synced) throw StoreError(fmt::format("{}: cannot flush the new database to disk: {}", shown, std::strerror(errno)));
 }
 
-// Puts a freshly built temporary file at `path` without ever replacing a file
-// that appeared there meanwhile. Returns false when one did (tmp removed).
+// create_file, or on failure nothing left behind at `path`.
+void create_file_or_clean(const std::string& path, const ExperimentMeta& m, const std::string& shown) {
+  try {
+    create_file(path, m, shown);
+  } catch (...) {
+    remove_db_files(path);
+    throw;
+  }
+}
+
 }  // namespace
 
+// Puts a freshly built temporary file at `path` without ever replacing a file
+// that appeared there meanwhile. Returns false when one did (tmp removed).
 bool detail::link_into_place(const std::string& tmp, const std::string& path) {
   if (::link(tmp.c_str(), path.c_str()) == 0) {
     ::unlink(tmp.c_str());
@@ -657,12 +667,7 @@ void Transaction::commit() {
 
 ResultStore MergeAccess::create_at(const std::string& path, const ExperimentMeta& meta) {
   check_creatable(path);
-  try {
-    create_file(path, meta, path);
-  } catch (...) {
-    remove_db_files(path);
-    throw;
-  }
+  create_file_or_clean(path, meta, path);
   auto im = connect(path, false);
   im->load_meta();
   return ResultStore(std::move(im));
@@ -689,12 +694,7 @@ ResultStore ResultStore::open(const std::string& path, const ExperimentMeta& met
     meta.created_utc = meta.updated_utc = utc_now();
     const std::string tmp = temp_beside(path, "creating");
     remove_db_files(tmp);
-    try {
-      create_file(tmp, meta, path);
-    } catch (...) {
-      remove_db_files(tmp);
-      throw;
-    }
+    create_file_or_clean(tmp, meta, path);
     link_into_place(tmp, path);  // false: another process created it first; open theirs
   }
   check_existing_file(path);
