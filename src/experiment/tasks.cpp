@@ -65,7 +65,7 @@ std::uint64_t repetition_seed(const std::string& task_id, int repetition) {
 }
 
 bool in_shard(const Task& t, int k, int n) {
-  if (n < 1 || k < 0 || k >= n) throw contract_violation(fmt::format("bad shard {}/{}", k, n));
+  if (!experiment::is_shard(k, n)) throw contract_violation(fmt::format("bad shard {}/{}", k, n));
   return t.hash % static_cast<std::uint64_t>(n) == static_cast<std::uint64_t>(k);
 }
 

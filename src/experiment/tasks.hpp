@@ -57,7 +57,9 @@ std::uint64_t pair_hash(std::uint64_t seed, const std::string& environment, cons
 // passes the pair id (Task::pair_id), not the task id.
 std::uint64_t repetition_seed(const std::string& task_id, int repetition);
 
-// Tasks of shard k of n (0 <= k < n): hash % n == k.
+// Whether k/n names a shard: 0 <= k < n.
+inline bool is_shard(int k, int n) { return n >= 1 && k >= 0 && k < n; }
+// Tasks of shard k of n: hash % n == k.
 bool in_shard(const Task& t, int k, int n);
 
 // Everything that decides the results, as canonical JSON (sorted keys, no

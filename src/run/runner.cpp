@@ -523,7 +523,7 @@ Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   if (slash == std::string::npos) throw bad_input(fmt::format("a shard must be K/N, got '{}'", text));
   const auto k = shard_number(text.substr(0, slash)), n = shard_number(text.substr(slash + 1));
-  if (!k || !n || *n < 1 || *k >= *n)
+  if (!k || !n || !experiment::is_shard(*k, *n))
     throw bad_input(fmt::format("a shard must be K/N with 0 <= K < N, got '{}'", text));
   return Shard{*k, *n, "K/N"};
 }
@@ -548,7 +548,7 @@ Shard shard_from_environment(const std::function<const char*(const char*)>& gete
       return *n;
     };
     const int k = number(id, id_name), c = number(count, cname);
-    if (c < 1 || k >= c)
+    if (!experiment::is_shard(k, c))
       throw bad_input(fmt::format(
           "{}={} is not a shard of {}={} (shards are 0..N-1: number array tasks from 0, e.g. --array=0-{}; "
           "when resubmitting part of an array set DEIXIS_SHARD_COUNT=N or give the shard as K/N)",
