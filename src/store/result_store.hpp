@@ -17,14 +17,16 @@
 #include <utility>
 #include <vector>
 
+#include "common/error.hpp"
 #include "store/records.hpp"
 
 namespace deixis::store {
 
-// Every store error names the file; the subclasses let callers react.
-class StoreError : public std::runtime_error {
+// Every store error names the file; the subclasses let callers react. All
+// are library errors of kind io.
+class StoreError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit StoreError(const std::string& what) : Error(ErrorKind::io, what) {}
 };
 // Not a deixis results database (foreign, empty, truncated, corrupt, or newer schema).
 class NotADeixisDatabase : public StoreError {
