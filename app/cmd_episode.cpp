@@ -13,10 +13,12 @@
 #include "common/angles.hpp"
 #include "common/csv.hpp"
 #include "experiment/overrides.hpp"
+#include "format/commands_json.hpp"
 #include "geometry/free_space.hpp"
 #include "geometry/spl.hpp"
 #include "plan/planner.hpp"
 #include "app/planner_options.hpp"
+#include "app/usage_error.hpp"
 #include "load/environment_file.hpp"
 #include "load/primitives_file.hpp"
 #include "load/robot_file.hpp"
@@ -35,16 +37,6 @@ struct EpisodeArgs {
   bool json = false;
 };
 
-nlohmann::json commands_json(const std::vector<sim::Command>& cmds) {
-  auto cl = nlohmann::json::array();
-  for (const auto& c : cmds) {
-    nlohmann::json o{{"primitive", c.primitive}, {"landmark", c.landmarks.front()}};
-    if (c.landmarks.size() > 1) o["landmarks"] = c.landmarks;
-    cl.push_back(o);
-  }
-  return cl;
-}
-
 std::string trace_csv(const std::vector<sim::TraceRow>& rows) {
   std::string out = "t,x,y,heading_deg,head_pan_deg,cam_left_deg,cam_right_deg,speed,command_index,target_seen,"
                     "target_x,target_y,est_bearing_deg,est_range_m,steer_deg,nearest_sonar_m\n";
@@ -56,6 +48,50 @@ std::string trace_csv(const std::vector<sim::TraceRow>& rows) {
   return out;
 }
 
+// The episode drawn on the map: its path, a robot outline every second, and
+// a marker where each command began.
+render::SvgPath episode_path(const sim::EpisodeResult& r, const std::vector<sim::Command>& cmds, double robot_radius) {
+  render::SvgPath path;
+  for (const auto& row : r.trace) path.points.emplace_back(row.x, row.y);
+  path.points.emplace_back(r.final_state.x, r.final_state.y);
+  const double every = 1.0;  // s between robot outlines
+  double next = 0;
+  for (const auto& row : r.trace)
+    if (row.t >= next) {
+      path.poses_xy.emplace_back(row.x, row.y);
+      path.poses_heading.push_back(row.heading);
+      next = row.t + every;
+    }
+  path.robot_radius = robot_radius;
+  path.markers = r.command_starts;
+  for (const auto& c : cmds) path.marker_titles.push_back(sim::to_string(c));
+  return path;
+}
+
+// episode --json: what the planner found (with --set).
+void add_plan_fields(nlohmann::json& j, const plan::Plan& p, const std::vector<sim::Command>& cmds,
+                     const world::Environment& env, bool success, double path_length_m) {
+  j["plan_found"] = p.status == plan::Status::found;
+  j["plan_status"] = plan::to_string(p.status);
+  j["plan_detail"] = p.detail;
+  j["plan_words"] = plan::plan_in_words(cmds, env);
+  j["reference_length_m"] = p.reference_length_m;
+  j["spl"] = geo::spl(success, p.reference_length_m, path_length_m);
+  j["plan_expansions"] = p.expansions;
+  j["plan_budget"] = p.budget;
+  j["plan_best_distance_m"] = p.best_distance_m;
+  j["plan_max_commands"] = p.max_commands;
+  j["plan_candidates"] = p.candidates;
+  j["plan_rollouts"] = p.rollouts;
+  j["plan_sim_steps"] = p.sim_steps;
+  j["plan_validation_runs"] = p.validation.runs;
+  j["plan_validation_successes"] = p.validation.successes;
+  j["plan_success_lb"] = p.validation.lower;
+  j["plan_accepted"] = p.validation.accepted;
+}
+
+// About 90 lines: load, choose commands (given or planned), run, write the
+// outputs asked for; the output builders are apart above.
 int run_episode(const EpisodeArgs& a) {
   const auto env = load::load_environment(a.env);
   auto robot = load::load_robot(load::robot_path(a.robot, a.catalog_dir));
@@ -65,11 +101,11 @@ int run_episode(const EpisodeArgs& a) {
     experiment::apply_override(robot, catalog, key, value);
   }
   const world::Start* start = env.find_start(a.start);
-  if (!start) throw std::invalid_argument(fmt::format("{}: no start named '{}'", a.env, a.start));
+  if (!start) throw UsageError(fmt::format("{}: no start named '{}'", a.env, a.start));
   const world::Goal* goal = nullptr;
   if (!a.goal.empty()) {
     goal = env.find_goal(a.goal);
-    if (!goal) throw std::invalid_argument(fmt::format("{}: no goal named '{}'", a.env, a.goal));
+    if (!goal) throw UsageError(fmt::format("{}: no goal named '{}'", a.env, a.goal));
   }
   const world::World world(env);
   const sim::Simulator sim(world, robot, catalog);
@@ -77,8 +113,8 @@ int run_episode(const EpisodeArgs& a) {
   std::optional<plan::Plan> planned;
   if (!a.set.empty()) {
     const auto* set = catalog.find_set(a.set);
-    if (!set) throw std::invalid_argument(fmt::format("no primitive set named '{}' in {}/primitives.yaml", a.set, a.catalog_dir));
-    if (!goal) throw std::invalid_argument("--set plans to a goal: give --goal");
+    if (!set) throw UsageError(fmt::format("no primitive set named '{}' in {}/primitives.yaml", a.set, a.catalog_dir));
+    if (!goal) throw UsageError("--set plans to a goal: give --goal");
     const auto fs = plan::build_free_space(env, robot.radius);
     plan::EdgeCache cache;
     planned = plan::Planner(sim, fs, to_bounds(a.planner, a.noise == "on"), &cache)
@@ -87,10 +123,17 @@ int run_episode(const EpisodeArgs& a) {
   } else {
     std::string err;
     auto parsed = sim::parse_commands(a.commands, &err);
-    if (!parsed) throw std::invalid_argument(err);
+    if (!parsed) throw UsageError(fmt::format("--commands: {}", err));
     cmds = *parsed;
+    // Names the simulator does not know are the user's (the planner's commands are known).
+    for (const auto& c : cmds) {
+      try {
+        sim.check(c);
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(fmt::format("--commands: {}", e.what()));
+      }
+    }
   }
-  for (const auto& c : cmds) sim.check(c);
   sim::Options opt;
   opt.noise = a.noise == "on";
   opt.seed = a.seed;
@@ -100,21 +143,7 @@ int run_episode(const EpisodeArgs& a) {
 
   if (!a.trace.empty()) write_file_atomic(a.trace, trace_csv(r.trace));
   if (!a.svg.empty()) {
-    render::SvgPath path;
-    for (const auto& row : r.trace) path.points.emplace_back(row.x, row.y);
-    path.points.emplace_back(r.final_state.x, r.final_state.y);
-    const double every = 1.0;  // s between robot outlines
-    double next = 0;
-    for (const auto& row : r.trace)
-      if (row.t >= next) {
-        path.poses_xy.emplace_back(row.x, row.y);
-        path.poses_heading.push_back(row.heading);
-        next = row.t + every;
-      }
-    path.robot_radius = robot.radius;
-    path.markers = r.command_starts;
-    for (const auto& c : cmds) path.marker_titles.push_back(sim::to_string(c));
-    write_file_atomic(a.svg, render::svg_map(env, {}, {path}));
+    write_file_atomic(a.svg, render::svg_map(env, {}, {episode_path(r, cmds, robot.radius)}));
   }
   const bool plan_ok = !planned || planned->status == plan::Status::found;
   const bool success = plan_ok && r.outcome == sim::Outcome::reached;
@@ -130,26 +159,10 @@ int run_episode(const EpisodeArgs& a) {
     j["goal"] = a.goal;
     j["seed"] = a.seed;
     j["noise"] = opt.noise;
-    j["commands"] = commands_json(cmds);
+    j["commands"] = format::to_json(cmds);
     if (planned) {
       j["set"] = a.set;
-      j["plan_found"] = planned->status == plan::Status::found;
-      j["plan_status"] = plan::to_string(planned->status);
-      j["plan_detail"] = planned->detail;
-      j["plan_words"] = plan::plan_in_words(cmds, env);
-      j["reference_length_m"] = planned->reference_length_m;
-      j["spl"] = geo::spl(success, planned->reference_length_m, r.path_length_m);
-      j["plan_expansions"] = planned->expansions;
-      j["plan_budget"] = planned->budget;
-      j["plan_best_distance_m"] = planned->best_distance_m;
-      j["plan_max_commands"] = planned->max_commands;
-      j["plan_candidates"] = planned->candidates;
-      j["plan_rollouts"] = planned->rollouts;
-      j["plan_sim_steps"] = planned->sim_steps;
-      j["plan_validation_runs"] = planned->validation.runs;
-      j["plan_validation_successes"] = planned->validation.successes;
-      j["plan_success_lb"] = planned->validation.lower;
-      j["plan_accepted"] = planned->validation.accepted;
+      add_plan_fields(j, *planned, cmds, env, success, r.path_length_m);
     }
     j["commands_completed"] = r.commands_completed;
     j["sim_time_s"] = r.sim_time_s;

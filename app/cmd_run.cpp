@@ -18,6 +18,8 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "app/usage_error.hpp"
+#include "common/error.hpp"
 #include "common/version.hpp"
 #include "experiment/overrides.hpp"
 #include "experiment/tasks.hpp"
@@ -52,6 +54,27 @@ void install_stop_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+// Test only (docs/experiments.md, "Test hooks"): tests/app/ make the real
+// binary throw, crash or dawdle inside chosen tasks. The library never reads
+// the environment for them.
+run::ExecutorHooks test_hooks_from_environment() {
+  run::ExecutorHooks h;
+  if (const char* v = std::getenv("DEIXIS_TEST_THROW_TASK")) h.throw_task = v;
+  if (const char* v = std::getenv("DEIXIS_TEST_CRASH_TASK")) h.crash_task = v;
+  if (const char* v = std::getenv("DEIXIS_TEST_TASK_DELAY_MS")) h.delay_ms = std::atoi(v);
+  return h;
+}
+
+run::Shard shard_option(const std::string& text) {
+  try {
+    auto s = run::parse_shard(text);
+    s.source = "--shard";
+    return s;
+  } catch (const Error& e) {
+    throw UsageError(fmt::format("--shard: {}", e.what()));
+  }
+}
+
 std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream ss;
@@ -59,7 +82,6 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-std::string pct(double v) { return v == v ? fmt::format("{:.1f}%", 100 * v) : "-"; }
 
 void print_table(const store::ResultStore& db) {
   const auto rows = report::coverage_rows(db);
@@ -82,21 +104,62 @@ void print_table(const store::ResultStore& db) {
     if (swept) line += fmt::format("{:<{}}  ", r.sweep_point, w_pt);
     std::printf("%s%6d  %9d  %5d  %7d  %6d  %11d  %9s  %8s  %8s  %13s\n", line.c_str(), r.pairs, r.reachable_pairs,
                 r.planned_pairs, r.no_plan_pairs, r.budget_exhausted_pairs, r.unreachable_pairs,
-                pct(r.existence).c_str(), pct(r.success_rate).c_str(), pct(r.plan_success_rate).c_str(),
+                report::percent(r.existence).c_str(), report::percent(r.success_rate).c_str(), report::percent(r.plan_success_rate).c_str(),
                 report::coverage_text(r).c_str());
   }
   std::printf("(budget: pairs whose planning budget ran out, unknown; coverage low-high: unknown pairs as failures "
               "- as successes; success: all executions; plan_ok: executions of found plans)\n");
 }
 
+// The run's record in the store (runs.details): what was asked for.
+nlohmann::json run_details(const experiment::Spec& spec, const run::Shard& shard, const RunArgs& a) {
+  return nlohmann::json{{"experiment_file", spec.source_file},
+                        {"experiment_hash", spec.file_hash},
+                        {"shard", fmt::format("{}/{}", shard.index, shard.count)},
+                        {"shard_source", shard.source},
+                        {"threads", a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency())},
+                        {"params", a.params},
+                        {"max_attempts", a.max_attempts},
+                        {"pid", static_cast<long>(getpid())}};
+}
+
+// --summary-json: the run's statistics.
+nlohmann::json summary_json(const experiment::Spec& spec, const std::string& db_path, const run::Shard& shard,
+                            const run::RunSummary& sum) {
+  const double steps_per_s = sum.wall_s > 0 ? sum.sim_steps / sum.wall_s : 0;
+  return nlohmann::json{{"experiment", spec.name},
+                        {"db", db_path},
+                        {"shard", fmt::format("{}/{}", shard.index, shard.count)},
+                        {"threads", sum.threads},
+                        {"tasks", sum.ran},
+                        {"tasks_total", sum.tasks_total},
+                        {"tasks_shard", sum.tasks_shard},
+                        {"tasks_skipped", sum.skipped},
+                        {"tasks_done", sum.done},
+                        {"tasks_failed", sum.failed},
+                        {"tasks_crashed", sum.crashed},
+                        {"tasks_unstarted", sum.unstarted},
+                        {"episodes", sum.episodes},
+                        {"sim_steps", sum.sim_steps},
+                        {"planning_steps", sum.planning_steps},
+                        {"execution_steps", sum.execution_steps},
+                        {"wall_s", sum.wall_s},
+                        {"steps_per_s", steps_per_s},
+                        {"planning_s", sum.planning_s},
+                        {"execution_s", sum.execution_s},
+                        {"storage_s", sum.storage_s},
+                        {"interrupted", sum.interrupted}};
+}
+
 int run_experiment(const RunArgs& a) {
   load::ExperimentOptions lo;
   lo.catalog_dir = a.catalog_dir;
+  lo.params_origin = "--param";
   for (const auto& p : a.params) lo.params.push_back(experiment::parse_assignment(p));
   const auto spec = load::load_experiment(a.experiment, lo);  // InputError: exit 1, nothing written
 
   const run::Shard shard = a.shard.empty() ? run::shard_from_environment([](const char* k) { return std::getenv(k); })
-                                           : run::parse_shard(a.shard);
+                                           : shard_option(a.shard);
   const auto points = experiment::sweep_points(spec);
   const auto all = experiment::expand(spec, points);
   std::vector<experiment::Task> tasks;
@@ -132,18 +195,10 @@ int run_experiment(const RunArgs& a) {
   ro.threads = a.threads;
   ro.max_attempts = a.max_attempts;
   ro.progress = run::parse_progress_mode(a.progress);
-  nlohmann::json details{{"experiment_file", spec.source_file},
-                         {"experiment_hash", spec.file_hash},
-                         {"shard", fmt::format("{}/{}", shard.index, shard.count)},
-                         {"shard_source", shard.source},
-                         {"threads", a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency())},
-                         {"params", a.params},
-                         {"max_attempts", a.max_attempts},
-                         {"pid", static_cast<long>(getpid())}};
-  db.begin_run(details.dump());
+  db.begin_run(run_details(spec, shard, a).dump());
   install_stop_handlers();
 
-  run::Executor executor(spec, points);
+  run::Executor executor(spec, points, test_hooks_from_environment());
   run::RunSummary sum;
   try {
     sum = run::run_tasks(spec, points, tasks, all.size(), executor, db, ro, &g_stop);
@@ -158,30 +213,7 @@ int run_experiment(const RunArgs& a) {
   db.end_run(sum.interrupted ? "interrupted" : "finished");
 
   if (!a.summary_json.empty()) {
-    const double steps_per_s = sum.wall_s > 0 ? sum.sim_steps / sum.wall_s : 0;
-    nlohmann::json j{{"experiment", spec.name},
-                     {"db", db_path},
-                     {"shard", fmt::format("{}/{}", shard.index, shard.count)},
-                     {"threads", sum.threads},
-                     {"tasks", sum.ran},
-                     {"tasks_total", sum.tasks_total},
-                     {"tasks_shard", sum.tasks_shard},
-                     {"tasks_skipped", sum.skipped},
-                     {"tasks_done", sum.done},
-                     {"tasks_failed", sum.failed},
-                     {"tasks_crashed", sum.crashed},
-                     {"tasks_unstarted", sum.unstarted},
-                     {"episodes", sum.episodes},
-                     {"sim_steps", sum.sim_steps},
-                     {"planning_steps", sum.planning_steps},
-                     {"execution_steps", sum.execution_steps},
-                     {"wall_s", sum.wall_s},
-                     {"steps_per_s", steps_per_s},
-                     {"planning_s", sum.planning_s},
-                     {"execution_s", sum.execution_s},
-                     {"storage_s", sum.storage_s},
-                     {"interrupted", sum.interrupted}};
-    write_file_atomic(a.summary_json, j.dump(2) + "\n");
+    write_file_atomic(a.summary_json, summary_json(spec, db_path, shard, sum).dump(2) + "\n");
   }
 
   std::printf("%s: %zu of %zu tasks in shard %d/%d; this run: %zu done, %zu failed, %zu crashed, %zu skipped "

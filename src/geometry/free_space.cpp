@@ -20,6 +20,7 @@
 #include <string>
 #include <utility>
 
+#include "common/error.hpp"
 #include "geometry/polygon.hpp"
 #include "geometry/primitives.hpp"
 #include "geometry/wall_index.hpp"
@@ -54,6 +55,28 @@ struct Edge {
   double w;  // m
 };
 
+using NodePairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+
+// Undirected CSR adjacency over `n` node ids: a leg weighs its length, an arc
+// r times the angle it turns. Per node, legs come first, then arcs, each in
+// list order (Dijkstra's ties follow this order).
+template <class NodeAt>
+void build_adjacency(std::size_t n, const NodePairs& legs, const NodePairs& arcs, double r, const NodeAt& node,
+                     std::vector<std::uint32_t>& start, std::vector<Edge>& adj) {
+  start.assign(n + 1, 0);
+  for (const auto& [a, b] : legs) ++start[a + 1], ++start[b + 1];
+  for (const auto& [a, b] : arcs) ++start[a + 1], ++start[b + 1];
+  for (size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  adj.resize(start.back());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  auto link = [&](std::uint32_t a, std::uint32_t b, double w) {
+    adj[fill[a]++] = {b, w};
+    adj[fill[b]++] = {a, w};
+  };
+  for (const auto& [a, b] : legs) link(a, b, (node(a).p - node(b).p).norm());
+  for (const auto& [a, b] : arcs) link(a, b, r * std::abs(node(a).rel - node(b).rel));
+}
+
 Vec2 left_normal(Vec2 d) { return {-d.y(), d.x()}; }
 double cross2(Vec2 a, Vec2 b) { return a.x() * b.y() - a.y() * b.x(); }
 
@@ -70,7 +93,7 @@ Ring cleaned(const Ring& in, bool ccw) {
   r.reserve(in.size());
   for (const auto& p : in) {
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
-      throw std::invalid_argument("build_free_space: non-finite vertex");
+      throw contract_violation("build_free_space: non-finite vertex");
     if (r.empty() || p != r.back()) r.push_back(p);
   }
   while (r.size() > 1 && r.front() == r.back()) r.pop_back();
@@ -197,14 +220,17 @@ const char* to_string(PathStatus s) {
   return "?";
 }
 
+// Long (about 130 lines): the tangent graph's construction steps (corners,
+// crowded corners, bitangents, renumbering, arcs, adjacency) in order, each
+// commented; they share the node and leg lists being built.
 FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstacles, double radius) {
   if (!(radius > 0) || !std::isfinite(radius))
-    throw std::invalid_argument("build_free_space: radius must be > 0 and finite, got " + std::to_string(radius));
+    throw contract_violation("build_free_space: radius must be > 0 and finite, got " + std::to_string(radius));
   auto impl = std::make_shared<FreeSpace::Impl>();
   FreeSpace::Impl& fs = *impl;
   fs.r = radius;
   fs.boundary = cleaned(boundary, true);
-  if (fs.boundary.size() < 3) throw std::invalid_argument("build_free_space: boundary needs >= 3 distinct vertices");
+  if (fs.boundary.size() < 3) throw contract_violation("build_free_space: boundary needs >= 3 distinct vertices");
   for (const auto& o : obstacles) {
     Ring ring = cleaned(o, false);
     if (ring.size() < 3) continue;
@@ -256,7 +282,7 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
 
   // Bitangents between every pair of circles whose tangent points both lie in
   // their wedges, kept when the leg is collision-free.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> legs;
+  NodePairs legs;
   const int nc = static_cast<int>(fs.corners.size());
   const double r = radius;
   for (int i = 0; i < nc; ++i) {
@@ -317,25 +343,13 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
     fs.nodes = std::move(sorted);
     for (auto& [a, b] : legs) a = new_id[a], b = new_id[b];
   }
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
+  NodePairs arcs;
   for (int i = 0; i < nc; ++i)
     for (std::uint32_t v = fs.corner_start[i]; v + 1 < fs.corner_start[i + 1]; ++v)
       if (fs.arc_clear(fs.nodes[v], fs.nodes[v + 1])) arcs.emplace_back(v, v + 1);
 
-  // Undirected CSR adjacency.
-  const size_t nn = fs.nodes.size();
-  fs.adj_start.assign(nn + 1, 0);
-  for (const auto& [a, b] : legs) ++fs.adj_start[a + 1], ++fs.adj_start[b + 1];
-  for (const auto& [a, b] : arcs) ++fs.adj_start[a + 1], ++fs.adj_start[b + 1];
-  for (size_t v = 0; v < nn; ++v) fs.adj_start[v + 1] += fs.adj_start[v];
-  fs.adj.resize(fs.adj_start.back());
-  std::vector<std::uint32_t> fill(fs.adj_start.begin(), fs.adj_start.end() - 1);
-  auto link = [&](std::uint32_t a, std::uint32_t b, double w) {
-    fs.adj[fill[a]++] = {b, w};
-    fs.adj[fill[b]++] = {a, w};
-  };
-  for (const auto& [a, b] : legs) link(a, b, (fs.nodes[a].p - fs.nodes[b].p).norm());
-  for (const auto& [a, b] : arcs) link(a, b, r * std::abs(fs.nodes[a].rel - fs.nodes[b].rel));
+  build_adjacency(fs.nodes.size(), legs, arcs, r, [&](std::uint32_t v) -> const Node& { return fs.nodes[v]; },
+                  fs.adj_start, fs.adj);
 
   FreeSpace out;
   out.impl_ = std::move(impl);
@@ -344,6 +358,9 @@ FreeSpace build_free_space(const Ring& boundary, const std::vector<Ring>& obstac
 
 namespace {
 
+// Long (about 150 lines): attaching query points, the extra legs and arcs,
+// and the search share index arithmetic over one id space (base nodes,
+// then query nodes); the hot loop stays in one place with plain doubles.
 // A query: the base graph plus the query points (starts, then goals) with
 // their tangent points, each attached once; then one Dijkstra per start (A*
 // for a lone pair). Query points are sinks: a path never runs through another.
@@ -353,7 +370,7 @@ std::vector<std::vector<ReferencePath>> solve(const FreeSpace::Impl& fs, const s
   const auto nb = static_cast<std::uint32_t>(fs.nodes.size());
   constexpr std::uint32_t kNone = UINT32_MAX;
   std::vector<Node> extra;  // ids nb + i
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> legs, arcs;
+  NodePairs legs, arcs;
   auto add = [&](const Node& n) {
     extra.push_back(n);
     return nb + static_cast<std::uint32_t>(extra.size() - 1);
@@ -414,20 +431,9 @@ std::vector<std::vector<ReferencePath>> solve(const FreeSpace::Impl& fs, const s
 
   // Query edges as a CSR over all node ids.
   const auto total = static_cast<std::uint32_t>(nb + extra.size());
-  std::vector<std::uint32_t> xs(total + 1, 0);
-  for (const auto& [a, b] : legs) ++xs[a + 1], ++xs[b + 1];
-  for (const auto& [a, b] : arcs) ++xs[a + 1], ++xs[b + 1];
-  for (std::uint32_t v = 0; v < total; ++v) xs[v + 1] += xs[v];
-  std::vector<Edge> xadj(xs.back());
-  {
-    std::vector<std::uint32_t> fill(xs.begin(), xs.end() - 1);
-    auto link = [&](std::uint32_t a, std::uint32_t b, double w) {
-      xadj[fill[a]++] = {b, w};
-      xadj[fill[b]++] = {a, w};
-    };
-    for (const auto& [a, b] : legs) link(a, b, (node(a).p - node(b).p).norm());
-    for (const auto& [a, b] : arcs) link(a, b, fs.r * std::abs(node(a).rel - node(b).rel));
-  }
+  std::vector<std::uint32_t> xs;
+  std::vector<Edge> xadj;
+  build_adjacency(total, legs, arcs, fs.r, node, xs, xadj);
   std::vector<char> is_query(total, 0);  // 1 start, 2 goal
   for (auto v : start_node)
     if (v != kNone) is_query[v] = 1;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/csv.hpp"
+#include "format/commands_json.hpp"
 
 namespace deixis::report {
 
@@ -24,33 +25,8 @@ double ratio(double num_, double den) {
 }  // namespace
 
 std::string commands_text(const std::string& commands_json) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(commands_json);
-  } catch (const nlohmann::json::exception&) {
-    return commands_json;
-  }
-  if (!j.is_array()) return commands_json;
-  std::string out;
-  for (const auto& c : j) {
-    if (!out.empty()) out += ';';
-    if (c.is_string()) {
-      out += c.get<std::string>();
-      continue;
-    }
-    if (!c.is_object() || !c.contains("primitive") || !c["primitive"].is_string()) return commands_json;
-    out += c["primitive"].get<std::string>();
-    out += ':';
-    std::vector<std::string> lms;
-    if (c.contains("landmarks") && c["landmarks"].is_array()) {
-      for (const auto& l : c["landmarks"])
-        if (l.is_string()) lms.push_back(l.get<std::string>());
-    } else if (c.contains("landmark") && c["landmark"].is_string()) {
-      lms.push_back(c["landmark"].get<std::string>());
-    }
-    for (std::size_t i = 0; i < lms.size(); ++i) out += (i ? "+" : "") + lms[i];
-  }
-  return out;
+  const auto cmds = format::parse_commands_json(commands_json);
+  return cmds ? sim::to_string(*cmds, sim::kCsvCommandSeparator) : commands_json;
 }
 
 namespace {
@@ -155,10 +131,18 @@ std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
   return out;
 }
 
-std::string coverage_text(const CoverageRow& r, int decimals) {
-  if (std::isnan(r.coverage_low)) return "-";
-  if (r.coverage_high == r.coverage_low) return fmt::format("{:.{}f}%", 100 * r.coverage_low, decimals);
-  return fmt::format("{:.{}f}-{:.{}f}%", 100 * r.coverage_low, decimals, 100 * r.coverage_high, decimals);
+std::string percent(double v, int decimals, std::string_view undefined) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}%", 100 * v, decimals) : std::string(undefined);
+}
+
+std::string percent_range(double lo, double hi, int decimals, std::string_view dash) {
+  return fmt::format("{:.{}f}{}{:.{}f}%", 100 * lo, decimals, dash, 100 * hi, decimals);
+}
+
+std::string coverage_text(const CoverageRow& r, int decimals, std::string_view dash) {
+  if (!std::isfinite(r.coverage_low)) return std::string(dash);
+  if (r.coverage_high == r.coverage_low) return percent(r.coverage_low, decimals);
+  return percent_range(r.coverage_low, r.coverage_high, decimals, dash);
 }
 
 std::vector<CoverageRow> coverage_rows(const store::ResultStore& s) { return coverage_rows(pair_summaries(s)); }

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "common/version.hpp"
+#include "format/commands_json.hpp"
 #include "geometry/polygon.hpp"
 #include "load/environment_file.hpp"
 #include "render/svg_map.hpp"
@@ -52,32 +53,10 @@ std::vector<std::size_t> thin(std::size_t n, std::size_t max_points) {
   return out;
 }
 
-struct Command {
-  std::string primitive;
-  std::vector<std::string> landmarks;
-};
-
-std::vector<Command> parse_commands(const std::string& commands_json) {
-  std::vector<Command> out;
-  json j;
-  try {
-    j = json::parse(commands_json);
-  } catch (const json::exception&) {
-    return out;
-  }
-  if (!j.is_array()) return out;
-  for (const auto& c : j) {
-    if (!c.is_object() || !c.contains("primitive") || !c["primitive"].is_string()) continue;
-    Command cmd{c["primitive"].get<std::string>(), {}};
-    if (c.contains("landmarks") && c["landmarks"].is_array()) {
-      for (const auto& l : c["landmarks"])
-        if (l.is_string()) cmd.landmarks.push_back(l.get<std::string>());
-    } else if (c.contains("landmark") && c["landmark"].is_string() && !c["landmark"].get<std::string>().empty()) {
-      cmd.landmarks.push_back(c["landmark"].get<std::string>());
-    }
-    out.push_back(std::move(cmd));
-  }
-  return out;
+// Unreadable commands (an older or damaged store) show as none.
+std::vector<sim::Command> parse_commands(const std::string& commands_json) {
+  auto cmds = format::parse_commands_json(commands_json);
+  return cmds ? std::move(*cmds) : std::vector<sim::Command>{};
 }
 
 struct TraceData {
@@ -89,7 +68,7 @@ struct TraceData {
 
 struct TaskData {
   PairSummary p;
-  std::vector<Command> commands;
+  std::vector<sim::Command> commands;
   int sweep = 0;  // index into the sorted sweep points
   std::string failure_detail;  // the first failed episode's reason
   double spl_sum = 0, spl_sq = 0;
@@ -162,17 +141,11 @@ std::string rate_colour(double r) {
   return fmt::format("#{:02x}{:02x}{:02x}", mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b));
 }
 
-std::string pct(double v) { return std::isfinite(v) ? fmt::format("{:.0f}%", 100 * v) : "–"; }
-std::string pct_interval(const Interval& i) {
-  return std::isfinite(i.lo) ? fmt::format("{:.0f}–{:.0f}%", 100 * i.lo, 100 * i.hi) : "";
-}
-
+// The page shows whole percents and an en dash.
+std::string pct(double v) { return percent(v, 0, "–"); }
+std::string pct_interval(const Interval& i) { return std::isfinite(i.lo) ? percent_range(i.lo, i.hi, 0, "–") : ""; }
 // Coverage as "40%" or, while unknown pairs make it a range, "40–60%".
-std::string coverage_range(const CoverageRow& r) {
-  if (!std::isfinite(r.coverage_low)) return "–";
-  if (r.coverage_high == r.coverage_low) return pct(r.coverage_low);
-  return fmt::format("{:.0f}–{:.0f}%", 100 * r.coverage_low, 100 * r.coverage_high);
-}
+std::string coverage_range(const CoverageRow& r) { return coverage_text(r, 0, "–"); }
 
 class Builder {
  public:
@@ -254,6 +227,9 @@ class Builder {
     return l && !l->label.empty() ? l->label : id;
   }
 
+  // Long (about 160 lines) on purpose: the report's one pass over the store
+  // (tasks stream by once, traces thinned as they come); splitting it means
+  // passing its per-task state between pieces. A candidate for a later split.
   void gather() {
     meta_ = db_.meta();
     summary_ = db_.summary();
@@ -433,6 +409,7 @@ class Builder {
     return h;
   }
 
+  // Long (about 90 lines): one HTML section, written in page order.
   std::string summary_html() const {
     std::string h = "<section id=\"summary\">\n<h2>Summary</h2>\n<dl class=\"facts\">\n";
     auto fact = [&h](const std::string& k, const std::string& v) {
@@ -1071,6 +1048,8 @@ class Builder {
 
   // ---------- data for the charts and the interactive parts ----------
 
+  // Long (about 150 lines): a flat list of the page's data blocks, each a
+  // few lines; read top to bottom, they mirror report.js's reads.
   json data_json() const {
     json d;
     d["experiment"] = meta_.name;
@@ -1225,6 +1204,7 @@ class Builder {
     return d;
   }
 
+  // Long (about 80 lines): the sweep parameters' table, one block per measure.
   json params_json() const {
     json out = json::array();
     if (!swept()) return out;
@@ -1289,7 +1269,7 @@ class Builder {
         if (a.episodes) {
           const double n = double(a.episodes), m = a.spl / n;
           const double var = n > 1 ? std::max(0.0, (a.spl_sq - n * m * m) / (n - 1)) : 0.0;
-          const double half = 1.959963984540054 * std::sqrt(var / n);
+          const double half = kZ95 * std::sqrt(var / n);
           r3["value"] = m;
           r3["lo"] = std::max(0.0, m - half);
           r3["hi"] = std::min(1.0, m + half);

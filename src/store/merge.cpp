@@ -9,6 +9,8 @@
 #include <fmt/format.h>
 
 #include "common/csv.hpp"
+#include "common/error.hpp"
+#include "common/utc.hpp"
 #include "store/store_impl.hpp"
 
 namespace deixis::store {
@@ -131,24 +133,24 @@ void merge_into(ResultStore& out, const std::vector<ResultStore>& ins, const std
       auto& s = im.st(
           "INSERT INTO attempts (task_id, attempts, last_started_utc) VALUES (?1, ?2, ?3) "
           "ON CONFLICT (task_id) DO UPDATE SET attempts = MAX(attempts, excluded.attempts)");
-      s.bind(1, id).bind(2, n).bind(3, detail::now_utc()).run();
+      s.bind(1, id).bind(2, n).bind(3, utc_now()).run();
     }
   }
   im.exec("DELETE FROM attempts WHERE task_id IN (SELECT task_id FROM tasks)", "merging");
-  im.st("UPDATE experiment SET updated_utc = ?1 WHERE id = 1").bind(1, detail::now_utc()).run();
+  im.st("UPDATE experiment SET updated_utc = ?1 WHERE id = 1").bind(1, utc_now()).run();
   tx.commit();
 }
 
 }  // namespace
 
 MergeStats merge_databases(const std::string& out, const std::vector<std::string>& inputs) {
-  if (inputs.empty()) throw std::invalid_argument("merge needs at least one input database");
+  if (inputs.empty()) throw bad_input("merge needs at least one input database");
   std::error_code ec;
   const bool out_exists = fs::exists(fs::symlink_status(out, ec));
   if (out_exists)
     for (const auto& in : inputs)
       if (fs::equivalent(out, in, ec))
-        throw std::invalid_argument(fmt::format("{}: is both the output and an input", out));
+        throw bad_input(fmt::format("{}: is both the output and an input", out));
 
   std::vector<ResultStore> ins;
   for (const auto& in : inputs) ins.push_back(ResultStore::open_read_only(in, /*verify=*/true));
@@ -174,7 +176,7 @@ MergeStats merge_databases(const std::string& out, const std::vector<std::string
   const std::string tmp = detail::temp_beside(out, "merging");
   detail::remove_db_files(tmp);
   try {
-    meta.updated_utc = detail::now_utc();
+    meta.updated_utc = utc_now();
     ResultStore o = MergeAccess::create_at(tmp, meta);
     merge_into(o, ins, inputs, out, stats);
   } catch (...) {

@@ -19,8 +19,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "common/error.hpp"
 #include "common/files.hpp"
 #include "common/hash.hpp"
+#include "common/utc.hpp"
 #include "common/version.hpp"
 #include "store/store_impl.hpp"
 
@@ -103,15 +105,6 @@ void fail(sqlite3* db, int rc, const std::string& path, std::string_view doing) 
   const std::string msg = fmt::format("{}: {}: {} (sqlite: {})", path, doing, words, detail);
   if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT) throw NotADeixisDatabase(msg);
   throw StoreError(msg);
-}
-
-std::string now_utc() {
-  const std::time_t t = std::time(nullptr);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
-  return buf;
 }
 
 Stmt::Stmt(sqlite3* db, const std::string& path, std::string_view sql) : db_(db), path_(path), sql_(sql) {
@@ -373,11 +366,11 @@ namespace {
 
 ExperimentMeta normalized(const ExperimentMeta& in) {
   ExperimentMeta m = in;
-  if (m.name.empty()) throw std::invalid_argument("experiment metadata without a name");
+  if (m.name.empty()) throw contract_violation("experiment metadata without a name");
   try {
     m.config_json = nlohmann::json::parse(in.config_json.empty() ? std::string("{}") : in.config_json).dump();
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(fmt::format("experiment '{}': config_json is not valid JSON: {}", m.name, e.what()));
+    throw contract_violation(fmt::format("experiment '{}': config_json is not valid JSON: {}", m.name, e.what()));
   }
   m.config_hash = hex64(stable_hash(m.config_json));
   if (m.code_version.empty()) m.code_version = code_version();
@@ -464,10 +457,20 @@ void create_file(const std::string& path, const ExperimentMeta& m, const std::st
   if (!synced) throw StoreError(fmt::format("{}: cannot flush the new database to disk: {}", shown, std::strerror(errno)));
 }
 
-// Puts a freshly built temporary file at `path` without ever replacing a file
-// that appeared there meanwhile. Returns false when one did (tmp removed).
+// create_file, or on failure nothing left behind at `path`.
+void create_file_or_clean(const std::string& path, const ExperimentMeta& m, const std::string& shown) {
+  try {
+    create_file(path, m, shown);
+  } catch (...) {
+    remove_db_files(path);
+    throw;
+  }
+}
+
 }  // namespace
 
+// Puts a freshly built temporary file at `path` without ever replacing a file
+// that appeared there meanwhile. Returns false when one did (tmp removed).
 bool detail::link_into_place(const std::string& tmp, const std::string& path) {
   if (::link(tmp.c_str(), path.c_str()) == 0) {
     ::unlink(tmp.c_str());
@@ -614,7 +617,7 @@ void ResultStore::Impl::load_meta() {
 }
 
 void ResultStore::Impl::insert_task(const TaskRecord& t, int attempts) {
-  if (t.task_id.empty()) throw std::invalid_argument(fmt::format("{}: a task record without a task_id", path));
+  if (t.task_id.empty()) throw contract_violation(fmt::format("{}: a task record without a task_id", path));
   auto& s = st(detail::insert_task_sql());
   int i = 0;
   for (const auto& c : detail::task_columns()) c.bind(s, ++i, t, attempts);
@@ -689,12 +692,7 @@ void Transaction::commit() {
 
 ResultStore MergeAccess::create_at(const std::string& path, const ExperimentMeta& meta) {
   check_creatable(path);
-  try {
-    create_file(path, meta, path);
-  } catch (...) {
-    remove_db_files(path);
-    throw;
-  }
+  create_file_or_clean(path, meta, path);
   auto im = connect(path, false);
   im->load_meta();
   return ResultStore(std::move(im));
@@ -718,15 +716,10 @@ ResultStore ResultStore::open(const std::string& path, const ExperimentMeta& met
   if (fs::is_directory(path, ec)) throw StoreError(fmt::format("{}: is a folder, not a database file", path));
   if (!fs::exists(fs::symlink_status(path, ec))) {
     check_creatable(path);
-    meta.created_utc = meta.updated_utc = detail::now_utc();
+    meta.created_utc = meta.updated_utc = utc_now();
     const std::string tmp = temp_beside(path, "creating");
     remove_db_files(tmp);
-    try {
-      create_file(tmp, meta, path);
-    } catch (...) {
-      remove_db_files(tmp);
-      throw;
-    }
+    create_file_or_clean(tmp, meta, path);
     link_into_place(tmp, path);  // false: another process created it first; open theirs
   }
   check_existing_file(path);
@@ -751,7 +744,7 @@ ResultStore ResultStore::open(const std::string& path, const ExperimentMeta& met
     for (const char* sql : {"DELETE FROM traces", "DELETE FROM episodes", "DELETE FROM tasks", "DELETE FROM attempts",
                             "DELETE FROM environments", "DELETE FROM runs"})
       im->exec(sql, "replacing old results");
-    meta.created_utc = meta.updated_utc = detail::now_utc();
+    meta.created_utc = meta.updated_utc = utc_now();
     write_meta_row(*im, meta,
                    "UPDATE experiment SET name = ?1, config_json = ?2, config_hash = ?3, code_version = ?4, "
                    "host = ?5, created_utc = ?6, updated_utc = ?7 WHERE id = 1");
@@ -781,11 +774,11 @@ std::int64_t ResultStore::begin_run(const std::string& details_json) {
   try {
     details = nlohmann::json::parse(details_json.empty() ? std::string("{}") : details_json).dump();
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(fmt::format("run details are not valid JSON: {}", e.what()));
+    throw contract_violation(fmt::format("run details are not valid JSON: {}", e.what()));
   }
   auto& s = impl_->st(
       "INSERT INTO runs (started_utc, code_version, host, details_json, status) VALUES (?1, ?2, ?3, ?4, 'running')");
-  s.bind(1, detail::now_utc()).bind(2, code_version()).bind(3, host_name()).bind(4, details).run();
+  s.bind(1, utc_now()).bind(2, code_version()).bind(3, host_name()).bind(4, details).run();
   s.reset();
   impl_->run_id = sqlite3_last_insert_rowid(impl_->db);
   return impl_->run_id;
@@ -795,7 +788,7 @@ void ResultStore::end_run(std::string_view status) {
   require_writable(*impl_);
   if (!impl_->run_id) return;
   auto& s = impl_->st("UPDATE runs SET ended_utc = ?1, status = ?2 WHERE run_id = ?3");
-  s.bind(1, detail::now_utc()).bind(2, status).bind(3, impl_->run_id).run();
+  s.bind(1, utc_now()).bind(2, status).bind(3, impl_->run_id).run();
   s.reset();
   impl_->run_id = 0;
 }
@@ -819,7 +812,7 @@ void ResultStore::mark_started(const std::vector<std::string>& task_ids) {
   require_writable(*impl_);
   if (task_ids.empty()) return;
   Transaction tx(*impl_, true);
-  const std::string now = detail::now_utc();
+  const std::string now = utc_now();
   for (const auto& id : task_ids) {
     auto& s = impl_->st(kUpsertAttempt);
     s.bind(1, id).bind(2, now).run();
@@ -880,7 +873,7 @@ std::size_t ResultStore::write_tasks(const std::vector<TaskRecord>& tasks) {
     im.st(kDeleteAttempts).bind(1, t.task_id).run();
     ++written;
   }
-  const std::string now = detail::now_utc();
+  const std::string now = utc_now();
   im.st(kTouchExperiment).bind(1, now).run();
   if (im.run_id && written) im.st(kCountRun).bind(1, static_cast<std::int64_t>(written)).bind(2, im.run_id).run();
   tx.commit();
