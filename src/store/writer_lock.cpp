@@ -13,7 +13,7 @@
 
 #include "common/version.hpp"
 #include "store/result_store.hpp"
-#include "store/store_impl.hpp"
+#include "common/utc.hpp"
 
 namespace deixis::store {
 
@@ -62,7 +62,7 @@ WriterLock::WriterLock(const std::string& db_path) : path_(db_path + ".lock") {
     if (attempt >= 8) throw StoreError(fmt::format("{}: cannot lock {}: it keeps being replaced", db_path, path_));
   }
   // Who holds it, for the refusal a second writer prints.
-  const std::string me = fmt::format("pid {} on {}, since {}", ::getpid(), host_name(), detail::now_utc());
+  const std::string me = fmt::format("pid {} on {}, since {}", ::getpid(), host_name(), utc_now());
   if (::ftruncate(fd_, 0) == 0) {
     const ssize_t w = ::pwrite(fd_, me.data(), me.size(), 0);
     (void)w;  // the lock holds without the note
