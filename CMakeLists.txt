@@ -23,6 +23,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
@@ -75,6 +76,8 @@ target_compile_definitions(deixis_common PRIVATE DEIXIS_VERSION="${PROJECT_VERSI
 deixis_module(geometry DEPS deixis_common PRIVATE_DEPS CGAL::CGAL)
 deixis_module(world DEPS deixis_geometry)
 deixis_module(render DEPS deixis_world)
+# Foreign map formats -> environments (plain data in, world::Environment out).
+deixis_module(mapimport DEPS deixis_world PRIVATE_DEPS nlohmann_json::nlohmann_json PNG::PNG)
 # The engine: no file formats, no database.
 deixis_module(robot DEPS deixis_common)
 deixis_module(sensors DEPS deixis_world deixis_robot)
@@ -92,7 +95,7 @@ deixis_module(sim DEPS deixis_primitives)
 deixis_module(plan DEPS deixis_sim)
 deixis_module(experiment DEPS deixis_plan nlohmann_json::nlohmann_json)
 # Edges: files, storage, execution, reports.
-deixis_module(load DEPS deixis_experiment PRIVATE_DEPS yaml-cpp)
+deixis_module(load DEPS deixis_experiment deixis_mapimport PRIVATE_DEPS yaml-cpp)
 deixis_module(store DEPS deixis_common nlohmann_json::nlohmann_json PRIVATE_DEPS SQLite::SQLite3)
 deixis_module(run DEPS deixis_load deixis_store TBB::tbb)
 deixis_module(perf DEPS deixis_run)

@@ -14,5 +14,7 @@ void add_run(CLI::App& app, int& exit_code);
 void add_merge(CLI::App& app, int& exit_code);
 void add_report(CLI::App& app, int& exit_code);
 void add_compare(CLI::App& app, int& exit_code);
+void add_import(CLI::App& app, int& exit_code);
+void add_landmarks(CLI::App& app, int& exit_code);
 
 }  // namespace deixis::app

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   deixis::app::add_merge(app, exit_code);
   deixis::app::add_report(app, exit_code);
   deixis::app::add_compare(app, exit_code);
+  deixis::app::add_import(app, exit_code);
+  deixis::app::add_landmarks(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
