@@ -76,6 +76,7 @@ std::vector<world::Landmark> auto_landmarks(const world::Environment& env, const
 
   // Doors: two corners a door's width apart that face each other and the same side of the gap,
   // with free space between them. Each corner pairs with its nearest such partner, both ways.
+  // Both faces of a thin wall's doorway get their jambs, however close: each is seen from its own side.
   std::vector<char> is_jamb(corners.size(), 0);
   if (opt.doors) {
     std::vector<long> partner(corners.size(), -1);
@@ -99,7 +100,6 @@ std::vector<world::Landmark> auto_landmarks(const world::Environment& env, const
     for (size_t i = 0; i < corners.size(); ++i) {
       const long k = partner[i];
       if (k < 0 || static_cast<size_t>(k) < i || partner[static_cast<size_t>(k)] != static_cast<long>(i)) continue;
-      if (!far_enough(corners[i].at) || !far_enough(corners[static_cast<size_t>(k)].at)) continue;
       ++doors;
       is_jamb[i] = is_jamb[static_cast<size_t>(k)] = 1;
       add(fmt::format("jamb_{}a", doors), fmt::format("Door {} jamb a", doors), corners[i].at, corners[i].facing);

@@ -13,7 +13,7 @@ struct LandmarkOptions {
   bool corners = true, doors = true, signs = true;
   double door_min_m = 0.8, door_max_m = 1.3;  // a gap of door width between two wall corners
   double sign_spacing_m = 5.0;                // one sign per this much straight wall (walls shorter get none)
-  double min_separation_m = 0.5;              // a landmark this close to one already placed is skipped
+  double min_separation_m = 0.5;              // a sign or corner this close to a landmark already placed is skipped
 };
 
 // Door jambs first (both corners of each door-width gap, `jamb_<n>a` / `jamb_<n>b`),

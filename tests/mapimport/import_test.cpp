@@ -1,0 +1,410 @@
+// The importers on maps these tests write in each format, with exact expectations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "common/diagnostic.hpp"
+#include "geometry/free_space.hpp"
+#include "geometry/polygon.hpp"
+#include "load/environment_file.hpp"
+#include "load/environment_writer.hpp"
+#include "load/ros_map_file.hpp"
+#include "mapimport/import.hpp"
+#include "mapimport/landmarks.hpp"
+#include "support/test_paths.hpp"
+
+namespace deixis::mapimport {
+namespace {
+
+using test::write_temp_file;
+
+std::string dir() {
+  static const std::string d = test::temp_dir("mapimport");
+  return d;
+}
+
+std::string movingai(const std::string& name, const std::vector<std::string>& rows) {
+  std::string s = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth " + std::to_string(rows[0].size()) + "\nmap\n";
+  for (const auto& r : rows) s += r + "\n";
+  return write_temp_file(dir(), name, s);
+}
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+geo::Ring rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+
+// ---- Moving AI
+
+TEST(MovingAi, BlockedCellsAndCellSize) {
+  const auto f = movingai("rect.map", {"......", ".@@...", ".TT...", "......"});
+  MovingAiOptions o;
+  o.cell_size_m = 2;
+  const auto im = import_movingai(f, o);
+  EXPECT_EQ(im.env.boundary, rect(0, 0, 12, 8));
+  ASSERT_EQ(im.env.obstacles.size(), 1u);
+  EXPECT_EQ(im.env.obstacles[0].polygon, rect(2, 2, 6, 6));  // rows 1-2 from the top are y 2..6
+  EXPECT_EQ(im.env.name, "rect");
+}
+
+TEST(MovingAi, SwampAndGroundAreFree) {
+  const auto im = import_movingai(movingai("swamp.map", {"SG.", "...", "..W"}), {});
+  ASSERT_EQ(im.env.obstacles.size(), 0u);  // the water cell on the edge merges with the boundary
+  EXPECT_EQ(im.env.boundary.size(), 6u);
+}
+
+TEST(MovingAi, BadInputIsLocated) {
+  const auto f = movingai("bad.map", {"....", "..x.", "...."});
+  EXPECT_EQ(error_of([&] { read_movingai_map(f, 1); }), f + ":6:3: unknown terrain 'x' (free: . G S; blocked: @ O T W)");
+  const auto g = write_temp_file(dir(), "short.map", "type octile\nheight 3\nwidth 4\nmap\n....\n...\n....\n");
+  EXPECT_EQ(error_of([&] { read_movingai_map(g, 1); }), g + ":6:4: row 1 has 3 cells, the header says width 4");
+  const auto s = write_temp_file(dir(), "bad.scen", "version 1\n0\tm.map\t4\t3\t1\t1\tx\t2\t1\n");
+  EXPECT_EQ(error_of([&] { read_movingai_scen(s); }), s + ":2:17: goal_x must be a whole number >= 0, got 'x'");
+}
+
+std::string scen_line(int bucket, const std::string& map, int w, int h, int sx, int sy, int gx, int gy) {
+  return std::to_string(bucket) + "\t" + map + "\t" + std::to_string(w) + "\t" + std::to_string(h) + "\t" +
+         std::to_string(sx) + "\t" + std::to_string(sy) + "\t" + std::to_string(gx) + "\t" + std::to_string(gy) +
+         "\t1.0\n";
+}
+
+TEST(MovingAi, ScenarioInAnOpenGridHasTheStraightLineAsReference) {
+  const auto f = movingai("open.map", std::vector<std::string>(10, std::string(20, '.')));
+  const auto s = write_temp_file(dir(), "open.scen", "version 1\n" + scen_line(0, "open.map", 20, 10, 1, 1, 15, 7));
+  MovingAiOptions o;
+  o.scen_path = s;
+  const auto im = import_movingai(f, o);
+  ASSERT_EQ(im.env.starts.size(), 1u);
+  EXPECT_EQ(im.env.starts[0].id, "s1");
+  EXPECT_EQ(im.env.goals[0].id, "g1");
+  EXPECT_EQ(im.env.starts[0].at, geo::Vec2(1.5, 8.5));  // cells count from the top-left
+  EXPECT_EQ(im.env.goals[0].at, geo::Vec2(15.5, 2.5));
+  const auto fs = geo::build_free_space(im.env.boundary, {}, 0.25);
+  const auto p = geo::shortest_path(fs, im.env.starts[0].at, im.env.goals[0].at);
+  ASSERT_TRUE(p.reachable);
+  EXPECT_NEAR(p.length_m, std::hypot(14.0, 6.0), 1e-9);
+}
+
+TEST(MovingAi, OneCellCorridorFitsANarrowerRobotOnly) {
+  const auto f = movingai("corridor.map", {"@@@@@@@@@@@@@@@@@",
+                                           "@.....@@@@@.....@",
+                                           "@.....@@@@@.....@",
+                                           "@...........@...@",
+                                           "@.....@@@@@.....@",
+                                           "@.....@@@@@.....@",
+                                           "@@@@@@@@@@@@@@@@@"});
+  // Row 3: the corridor is 1 cell high between the rooms (columns 6..10).
+  const auto s = write_temp_file(dir(), "corridor.scen", "version 1\n" + scen_line(3, "corridor.map", 17, 7, 3, 3, 14, 3));
+  MovingAiOptions o;
+  o.scen_path = s;
+  const auto im = import_movingai(f, o);
+  std::vector<geo::Ring> obstacles;
+  for (const auto& ob : im.env.obstacles) obstacles.push_back(ob.polygon);
+  auto path = [&](double r) {
+    return geo::shortest_path(geo::build_free_space(im.env.boundary, obstacles, r), im.env.starts[0].at, im.env.goals[0].at);
+  };
+  EXPECT_TRUE(path(0.45).reachable);  // 0.9 m wide in a 1 m corridor
+  const auto wide = path(0.55);       // 1.1 m wide
+  EXPECT_FALSE(wide.reachable);
+  EXPECT_EQ(wide.status, geo::PathStatus::disconnected);
+}
+
+TEST(MovingAi, PairsAreSpreadOverTheBuckets) {
+  std::vector<Scenario> s;
+  for (int i = 0; i < 30; ++i) {
+    Scenario x;
+    x.k = i + 1;
+    x.bucket = i / 10;
+    s.push_back(x);
+  }
+  const auto kept = spread_over_buckets(s, 3);
+  ASSERT_EQ(kept.size(), 3u);
+  EXPECT_EQ(kept[0].bucket, 0);
+  EXPECT_EQ(kept[1].bucket, 1);
+  EXPECT_EQ(kept[2].bucket, 2);
+  EXPECT_EQ(spread_over_buckets(s, 3)[1].k, kept[1].k);  // deterministic
+  EXPECT_EQ(spread_over_buckets(s, 0).size(), 30u);
+}
+
+// ---- ROS map_server
+
+std::string pgm(const std::string& name, int w, int h, const std::vector<int>& px) {
+  std::string s = "P5\n# test\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+  for (int v : px) s += static_cast<char>(v);
+  return write_temp_file(dir(), name, s);
+}
+
+std::string ros_yaml(const std::string& name, const std::string& image, const std::string& extra) {
+  return write_temp_file(dir(), name, "image: " + image + "\n" + extra);
+}
+
+// 4 x 3 pixels: white (free) but one black pixel (occupied) at column 1 of the top row, one grey (205,
+// map_saver's unknown) at column 3 of the bottom row.
+std::vector<int> sample_pixels() { return {254, 0, 254, 254, 254, 254, 254, 254, 254, 254, 254, 205}; }
+
+Imported ros(const std::string& yaml, RosOptions o = {}) { return import_ros(load::read_ros_map_yaml(yaml), o); }
+
+TEST(Ros, ImageRowsRunDownFromTheOriginAtTheLowerLeftPixel) {
+  pgm("s.pgm", 4, 3, sample_pixels());
+  const auto im = ros(ros_yaml("s.yaml", "s.pgm", "resolution: 0.5\norigin: [-1, 2, 0]\nnegate: 0\n"
+                                                  "occupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  // The occupied top-row pixel is on the map's edge, as is the unknown one: both merge with the boundary.
+  EXPECT_TRUE(im.env.obstacles.empty());
+  EXPECT_EQ(im.env.boundary, (geo::Ring{{-1, 2}, {0.5, 2}, {0.5, 2.5}, {1, 2.5}, {1, 3.5}, {0, 3.5}, {0, 3}, {-0.5, 3},
+                                        {-0.5, 3.5}, {-1, 3.5}}));
+}
+
+TEST(Ros, ResolutionAndOriginPlaceTheObstacle) {
+  // 5 x 4 pixels, the occupied one inside at column 2, row 1 from the top.
+  std::vector<int> px(20, 254);
+  px[1 * 5 + 2] = 0;
+  pgm("o.pgm", 5, 4, px);
+  const auto a = ros(ros_yaml("o1.yaml", "o.pgm", "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  const auto b = ros(ros_yaml("o2.yaml", "o.pgm", "resolution: 0.1\norigin: [3, -4, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  ASSERT_EQ(a.env.obstacles.size(), 1u);
+  EXPECT_EQ(a.env.obstacles[0].polygon, rect(2, 2, 3, 3));
+  ASSERT_EQ(b.env.obstacles.size(), 1u);
+  const geo::Ring want = rect(3.2, -3.8, 3.3, -3.7);
+  for (size_t i = 0; i < 4; ++i) EXPECT_NEAR((b.env.obstacles[0].polygon[i] - want[i]).norm(), 0, 1e-12);
+}
+
+TEST(Ros, NegateSwapsFreeAndOccupied) {
+  std::vector<int> px(20, 1);  // dark: free only with negate 1
+  px[1 * 5 + 2] = 254;
+  pgm("n.pgm", 5, 4, px);
+  const auto im = ros(ros_yaml("n.yaml", "n.pgm", "resolution: 1\norigin: [0, 0, 0]\nnegate: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  ASSERT_EQ(im.env.obstacles.size(), 1u);
+  EXPECT_EQ(im.env.obstacles[0].polygon, rect(2, 2, 3, 3));
+  // Without negate the dark pixels block and the one light pixel is the free space.
+  const auto plain = ros(ros_yaml("n0.yaml", "n.pgm", "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  EXPECT_EQ(plain.env.boundary, rect(2, 2, 3, 3));
+  EXPECT_TRUE(plain.env.obstacles.empty());
+}
+
+TEST(Ros, ThresholdsDecideFreeUnknownAndOccupied) {
+  std::vector<int> px(20, 254);
+  px[1 * 5 + 2] = 200;  // p = 0.216: unknown (blocked) at free_thresh 0.196, free at 0.25
+  pgm("t.pgm", 5, 4, px);
+  const auto a = ros(ros_yaml("t1.yaml", "t.pgm", "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  const auto b = ros(ros_yaml("t2.yaml", "t.pgm", "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.25\n"));
+  EXPECT_EQ(a.env.obstacles.size(), 1u);
+  EXPECT_EQ(b.env.obstacles.size(), 0u);
+  // occupied_thresh: p = 0.216 is occupied at 0.2, but occupied and unknown both block.
+  const auto c = ros(ros_yaml("t3.yaml", "t.pgm", "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.2\nfree_thresh: 0.1\n"));
+  EXPECT_EQ(c.env.obstacles.size(), 1u);
+}
+
+// A PNG by hand: stored (uncompressed) deflate blocks, so the test needs no zlib.
+std::uint32_t crc32(const std::string& s) {
+  std::uint32_t c = 0xffffffffu;
+  for (unsigned char b : s) {
+    c ^= b;
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+std::string be32(std::uint32_t v) {
+  return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8), static_cast<char>(v)};
+}
+std::string chunk(const std::string& type, const std::string& data) {
+  return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
+}
+std::string png_gray(int w, int h, const std::vector<int>& px) {
+  std::string raw;
+  for (int r = 0; r < h; ++r) {
+    raw += '\0';  // filter: none
+    for (int c = 0; c < w; ++c) raw += static_cast<char>(px[static_cast<size_t>(r * w + c)]);
+  }
+  std::uint32_t a = 1, b = 0;
+  for (unsigned char x : raw) a = (a + x) % 65521, b = (b + a) % 65521;
+  std::string z = "\x78\x01";
+  z += '\x01';  // final stored block
+  const auto n = static_cast<std::uint16_t>(raw.size());
+  z += static_cast<char>(n & 0xff), z += static_cast<char>(n >> 8);
+  z += static_cast<char>(~n & 0xff), z += static_cast<char>((~n >> 8) & 0xff);
+  z += raw + be32((b << 16) | a);
+  const std::string ihdr = be32(static_cast<std::uint32_t>(w)) + be32(static_cast<std::uint32_t>(h)) + std::string("\x08\x00\x00\x00\x00", 5);
+  return std::string("\x89PNG\r\n\x1a\n", 8) + chunk("IHDR", ihdr) + chunk("IDAT", z) + chunk("IEND", "");
+}
+
+TEST(Ros, PngGivesTheSameAsPgm) {
+  std::vector<int> px(20, 254);
+  px[1 * 5 + 2] = 0;
+  write_temp_file(dir(), "o.png", png_gray(5, 4, px));
+  const auto im = ros(ros_yaml("png.yaml", "o.png", "resolution: 1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n"));
+  ASSERT_EQ(im.env.obstacles.size(), 1u);
+  EXPECT_EQ(im.env.obstacles[0].polygon, rect(2, 2, 3, 3));
+}
+
+TEST(Ros, BadYamlIsLocated) {
+  const auto y = ros_yaml("bad.yaml", "o.pgm", "resolution: 1\norigin: [0, 0]\nnegate: 2\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const std::string e = error_of([&] { load::read_ros_map_yaml(y); });
+  EXPECT_NE(e.find(y + ":3:9: $.origin: expected the pose [x, y, yaw]"), std::string::npos) << e;
+  EXPECT_NE(e.find(y + ":4:9: $.negate: negate must be 0 or 1, got 2"), std::string::npos) << e;
+  write_temp_file(dir(), "trunc.pgm", "P5\n4 3\n255\nab");
+  EXPECT_NE(error_of([&] { read_image(dir() + "/trunc.pgm"); }).find("the PGM data is truncated"), std::string::npos);
+}
+
+TEST(Ros, SpecksAndGapsAreOptions) {
+  // 10 x 6: a single noisy pixel, and two walls 1 pixel apart.
+  std::vector<int> px(60, 254);
+  px[1 * 10 + 1] = 0;
+  for (int r = 2; r < 6; ++r) px[static_cast<size_t>(r * 10 + 4)] = 0, px[static_cast<size_t>(r * 10 + 6)] = 0;
+  pgm("noisy.pgm", 10, 6, px);
+  const auto y = ros_yaml("noisy.yaml", "noisy.pgm", "resolution: 0.1\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const auto plain = ros(y);
+  EXPECT_EQ(plain.env.obstacles.size(), 1u);  // the speck; the walls reach the edge
+  RosOptions o;
+  o.min_speck_area_m2 = 0.02;
+  o.close_gaps_m = 0.2;
+  const auto clean = ros(y, o);
+  EXPECT_EQ(clean.env.obstacles.size(), 0u);
+  // The gap between the walls is closed: one wall 3 pixels wide, from x 0.4 to 0.7.
+  bool found = false;
+  for (const auto& p : clean.env.boundary) found = found || std::abs(p.x() - 0.7) < 1e-12;
+  EXPECT_TRUE(found) << load::environment_yaml(clean.env);
+}
+
+// ---- HouseExpo
+
+TEST(HouseExpo, OutlineAndRooms) {
+  const auto f = write_temp_file(dir(), "house.json", R"({"id": "h1", "room_num": 2,
+    "bbox": {"min": [0, 0], "max": [10, 6]},
+    "verts": [[0, 0], [5, 0], [10, 0], [10, 6], [4, 6], [4, 3], [0, 3], [0, 0]],
+    "room_category": {"kitchen": [[0, 0, 4, 3]], "bedroom": [[4, 0, 10, 6]]}})");
+  const auto im = import_houseexpo(f, {});
+  EXPECT_EQ(im.env.boundary, (geo::Ring{{0, 0}, {10, 0}, {10, 6}, {4, 6}, {4, 3}, {0, 3}}));
+  ASSERT_EQ(im.env.starts.size(), 2u);
+  EXPECT_EQ(im.env.starts[0].id, "bedroom_1");
+  EXPECT_EQ(im.env.starts[0].at, geo::Vec2(7, 3));
+  EXPECT_EQ(im.env.goals[1].id, "kitchen_1");
+  EXPECT_EQ(im.env.goals[1].at, geo::Vec2(2, 1.5));
+  EXPECT_EQ(im.env.description, "HouseExpo house h1");
+}
+
+TEST(HouseExpo, BadJsonIsLocated) {
+  const auto f = write_temp_file(dir(), "bad.json", "{\"verts\": [[0, 0],\n [1, 0], [1, 1]]],\n}");
+  EXPECT_EQ(error_of([&] { import_houseexpo(f, {}); }).rfind(f + ":2:17: not valid JSON", 0), 0u)
+      << error_of([&] { import_houseexpo(f, {}); });
+  const auto g = write_temp_file(dir(), "cross.json", "{\"verts\": [[0, 0], [1, 1], [1, 0], [0, 1]]}");
+  EXPECT_EQ(error_of([&] { import_houseexpo(g, {}); }), g + ":1:2: 'verts' is not a simple polygon (its edges cross)");
+}
+
+// ---- Landmarks and sampling
+
+world::Environment two_rooms() {
+  // Two 6 x 4 m rooms, a 0.2 m wall at x 6..6.2 with a 1 m door at y 1.5..2.5.
+  world::Environment e;
+  e.name = "two_rooms";
+  e.boundary = {{0, 0}, {6, 0}, {6, 1.5}, {6.2, 1.5}, {6.2, 0}, {12.2, 0}, {12.2, 4}, {6.2, 4}, {6.2, 2.5}, {6, 2.5}, {6, 4}, {0, 4}};
+  return e;
+}
+
+TEST(Landmarks, DoorJambsSignsAndCorners) {
+  const auto env = two_rooms();
+  const auto lm = auto_landmarks(env, {});
+  std::map<std::string, const world::Landmark*> by;
+  for (const auto& l : lm) by[l.id] = &l;
+  // Both faces of the doorway: jambs at (6, 1.5)/(6, 2.5) facing west, (6.2, ...) facing east.
+  std::string ids;
+  for (const auto& l : lm) ids += l.id + " ";
+  ASSERT_TRUE(by.count("jamb_1a") && by.count("jamb_1b") && by.count("jamb_2a") && by.count("jamb_2b")) << ids;
+  std::vector<geo::Vec2> jambs;
+  for (const char* id : {"jamb_1a", "jamb_1b", "jamb_2a", "jamb_2b"}) jambs.push_back(by[id]->at);
+  for (geo::Vec2 want : {geo::Vec2(6, 1.5), geo::Vec2(6, 2.5), geo::Vec2(6.2, 1.5), geo::Vec2(6.2, 2.5)})
+    EXPECT_NE(std::find(jambs.begin(), jambs.end(), want), jambs.end()) << want.transpose();
+  // Signs: the 6 m long walls (south and north of each room) and the 4 m end walls are below the 5 m spacing.
+  int signs = 0;
+  for (const auto& l : lm)
+    if (l.id.rfind("sign_", 0) == 0) {
+      ++signs;
+      EXPECT_TRUE(l.at.y() == 0 || l.at.y() == 4) << l.at.transpose();
+      EXPECT_NEAR(std::abs(std::sin(*l.facing)), 1.0, 1e-12);  // facing into the room, perpendicular to the wall
+    }
+  EXPECT_EQ(signs, 4);
+  // The boundary has no other convex corner: no corner_ landmark.
+  for (const auto& l : lm) EXPECT_NE(l.id.rfind("corner_", 0), 0u) << l.id;
+  world::Environment with = env;
+  with.landmarks = lm;
+  EXPECT_TRUE(world::validate(with).empty());
+}
+
+TEST(Landmarks, ConvexObstacleCornersFaceOutward) {
+  world::Environment e;
+  e.name = "box";
+  e.boundary = {{0, 0}, {10, 0}, {10, 10}, {0, 10}};
+  e.obstacles.push_back({"b", {{4, 4}, {6, 4}, {6, 6}, {4, 6}}, true});
+  LandmarkOptions o;
+  o.signs = false;
+  const auto lm = auto_landmarks(e, o);
+  ASSERT_EQ(lm.size(), 4u);
+  EXPECT_EQ(lm[0].at, geo::Vec2(4, 4));
+  EXPECT_NEAR(*lm[0].facing, -0.75 * M_PI, 1e-12);  // south-west, away from the box
+}
+
+TEST(Sampling, DeterministicFromTheSeedAndClearOfWalls) {
+  auto env = two_rooms();
+  SampleOptions o;
+  o.starts = 5;
+  o.goals = 3;
+  o.seed = 42;
+  auto a = env, b = env, c = env;
+  sample_starts_goals(a, o);
+  sample_starts_goals(b, o);
+  o.seed = 43;
+  sample_starts_goals(c, o);
+  ASSERT_EQ(a.starts.size(), 5u);
+  ASSERT_EQ(a.goals.size(), 3u);
+  EXPECT_EQ(a.starts[4].id, "s5");
+  for (size_t i = 0; i < 5; ++i) EXPECT_EQ(a.starts[i].at, b.starts[i].at);
+  EXPECT_NE(a.starts[0].at, c.starts[0].at);
+  EXPECT_TRUE(world::validate(a).empty());
+}
+
+TEST(Sampling, StartsWithoutRoomAreDropped) {
+  auto env = two_rooms();
+  env.starts.push_back({"tight", {0.1, 2}, 0});
+  env.goals.push_back({"fine", {3, 2}, 0.5});
+  const auto notes = drop_unfit(env, 0.25);
+  EXPECT_TRUE(env.starts.empty());
+  EXPECT_EQ(env.goals.size(), 1u);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("Dropped start tight"), std::string::npos);
+}
+
+// ---- The writer: what it writes reads back as the same environment.
+
+TEST(Writer, RoundTrip) {
+  auto env = import_movingai(movingai("rt.map", {"@@@@@@@@", "@......@", "@..@...@", "@......@", "@@@@@@@@"}), {}).env;
+  env.landmarks = auto_landmarks(env, {});
+  env.starts.push_back({"s", {1.5, 1.5}, 0.3});
+  env.goals.push_back({"g \"quoted\"", {5.5, 2.5}, 0.6});
+  env.obstacles[0].occludes = false;
+  const std::string text = load::environment_yaml(env, {"Generated by a test", "two\nlines"});
+  EXPECT_EQ(text.rfind("# Generated by a test\n# two\n# lines\n", 0), 0u);
+  const auto c = load::check_environment_text(text, "rt.yaml");
+  ASSERT_TRUE(c.env) << (c.problems.empty() ? "" : c.problems[0].str());
+  EXPECT_EQ(c.env->boundary, env.boundary);
+  ASSERT_EQ(c.env->obstacles.size(), 1u);
+  EXPECT_EQ(c.env->obstacles[0].polygon, env.obstacles[0].polygon);
+  EXPECT_FALSE(c.env->obstacles[0].occludes);
+  ASSERT_EQ(c.env->landmarks.size(), env.landmarks.size());
+  for (size_t i = 0; i < env.landmarks.size(); ++i) {
+    EXPECT_EQ(c.env->landmarks[i].at, env.landmarks[i].at);
+    EXPECT_NEAR(*c.env->landmarks[i].facing, *env.landmarks[i].facing, 1e-6);
+  }
+  EXPECT_EQ(c.env->goals[0].id, "g \"quoted\"");
+  EXPECT_NEAR(c.env->starts[0].heading, 0.3, 1e-6);
+}
+
+}  // namespace
+}  // namespace deixis::mapimport
