@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -46,6 +47,31 @@ void collect(const geo::Ring& r, bool solid_inside, std::vector<Corner>& corners
   }
 }
 
+// Points bucketed on a square lattice: neighbours within `cell` cost a 3 x 3 block look-up.
+class PointHash {
+ public:
+  explicit PointHash(double cell) : cell_(cell > 0 ? cell : 1.0) {}
+  void add(Vec2 p, size_t id) { map_[key(cx(p.x()), cy(p.y()))].push_back({p, id}); }
+  // Calls f(point, id) for every point within `cell` of p (and a few farther).
+  template <class F>
+  void near(Vec2 p, F&& f) const {
+    const long x = cx(p.x()), y = cy(p.y());
+    for (long a = x - 1; a <= x + 1; ++a)
+      for (long b = y - 1; b <= y + 1; ++b)
+        if (auto it = map_.find(key(a, b)); it != map_.end())
+          for (const auto& [q, id] : it->second) f(q, id);
+  }
+
+ private:
+  long cx(double x) const { return static_cast<long>(std::floor(x / cell_)); }
+  long cy(double y) const { return static_cast<long>(std::floor(y / cell_)); }
+  static std::uint64_t key(long a, long b) {
+    return (static_cast<std::uint64_t>(a) << 32) ^ (static_cast<std::uint64_t>(b) & 0xffffffffu);
+  }
+  double cell_;
+  std::unordered_map<std::uint64_t, std::vector<std::pair<Vec2, size_t>>> map_;
+};
+
 }  // namespace
 
 std::vector<world::Landmark> auto_landmarks(const world::Environment& env, const LandmarkOptions& opt) {
@@ -60,12 +86,14 @@ std::vector<world::Landmark> auto_landmarks(const world::Environment& env, const
   for (size_t i = 0; i < corners.size(); ++i) usable[i] = front_free(corners[i].at, corners[i].facing);
 
   std::vector<world::Landmark> out;
+  PointHash placed(opt.min_separation_m);
   auto far_enough = [&](Vec2 p) {
-    for (const auto& l : out)
-      if ((l.at - p).norm() < opt.min_separation_m) return false;
-    return true;
+    bool ok = true;
+    placed.near(p, [&](Vec2 q, size_t) { ok = ok && (q - p).norm() >= opt.min_separation_m; });
+    return ok;
   };
   auto add = [&](std::string id, std::string label, Vec2 at, Vec2 facing) {
+    placed.add(at, out.size());
     world::Landmark l;
     l.id = std::move(id);
     l.label = std::move(label);
@@ -81,10 +109,17 @@ std::vector<world::Landmark> auto_landmarks(const world::Environment& env, const
   if (opt.doors) {
     std::vector<long> partner(corners.size(), -1);
     std::vector<double> dist(corners.size(), 1e300);
+    PointHash hash(opt.door_max_m);
+    for (size_t i = 0; i < corners.size(); ++i)
+      if (usable[i]) hash.add(corners[i].at, i);
     for (size_t i = 0; i < corners.size(); ++i) {
       if (!usable[i]) continue;
-      for (size_t k = 0; k < corners.size(); ++k) {
-        if (k == i || !usable[k]) continue;
+      // In index order, so ties between equally near partners go the same way every time.
+      std::vector<size_t> cand;
+      hash.near(corners[i].at, [&](Vec2, size_t k) { cand.push_back(k); });
+      std::sort(cand.begin(), cand.end());
+      for (size_t k : cand) {
+        if (k == i) continue;
         const Vec2 d = corners[k].at - corners[i].at;
         const double len = d.norm();
         if (len < opt.door_min_m || len > opt.door_max_m || len >= dist[i]) continue;
