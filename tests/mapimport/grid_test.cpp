@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "common/rng.hpp"
 #include "geometry/polygon.hpp"
 #include "mapimport/grid.hpp"
 #include "world/validate.hpp"
@@ -156,6 +157,37 @@ TEST(Cleanup, GapsUpToTheWidthAreClosed) {
   close_gaps(g, 0.2);  // half-width 1 cell: closes 2-cell gaps, not 3-cell ones
   EXPECT_TRUE(g.at(2, 0) && g.at(3, 0));
   EXPECT_FALSE(g.at(7, 0));
+}
+
+}  // namespace
+}  // namespace deixis::mapimport
+
+namespace deixis::mapimport {
+namespace {
+
+// Random grids (fixed seeds): every ring simple, the whole valid, and the free area exactly the kept cells'.
+TEST(Polygonize, RandomGridsGiveValidExactEnvironments) {
+  Rng rng(11);
+  int rectangles = 0;
+  for (int t = 0; t < 400; ++t) {
+    Grid g;
+    g.width = 4 + static_cast<int>(rng.uniform() * 14);
+    g.height = 4 + static_cast<int>(rng.uniform() * 10);
+    const double density = 0.2 + 0.5 * rng.uniform();
+    g.blocked.resize(static_cast<size_t>(g.width) * g.height);
+    for (auto& b : g.blocked) b = rng.uniform() < density;
+    g.blocked[0] = 0;  // at least one free cell
+    SCOPED_TRACE(t);
+    const auto p = polygonize(g);
+    rectangles += p.boundary_is_rectangle;
+    expect_exact_area(p, p.free_cells);
+    long free = 0;
+    for (auto b : g.blocked) free += b == 0;
+    EXPECT_EQ(p.free_cells + p.pockets_filled, free);
+    expect_valid(p);
+    if (HasFailure()) break;
+  }
+  EXPECT_GT(rectangles, 50);  // both kinds of boundary were exercised
 }
 
 }  // namespace
