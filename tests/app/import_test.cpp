@@ -91,6 +91,20 @@ TEST(Import, RosAndHouseExpoGiveValidFiles) {
   EXPECT_EQ(run_deixis({"validate", d + "/house2.yaml"}).exit_code, 0);
 }
 
+TEST(Landmarks, EveryBundledEnvironmentGetsValidLandmarks) {
+  const std::string d = temp_dir("landmarks-bundled");
+  for (const char* name : {"office_suite", "living_room", "crisman1993_moving_target", "warehouse_hall"}) {
+    const std::string out = d + "/" + name + ".yaml";
+    const auto r = run_deixis({"landmarks", source_path(std::string("environments/") + name + ".yaml"), "--out", out});
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    EXPECT_EQ(run_deixis({"validate", out}).exit_code, 0) << name;
+    const std::string text = read_file(out);
+    EXPECT_NE(text.find("id: \"corner_1\""), std::string::npos) << name;
+    if (std::string(name) == "office_suite") EXPECT_NE(text.find("id: \"jamb_1a\""), std::string::npos);
+    if (std::string(name) == "crisman1993_moving_target") EXPECT_NE(text.find("motion: {type: spiral"), std::string::npos);
+  }
+}
+
 TEST(Import, BadInputIsLocatedAndWritesNothing) {
   const std::string d = temp_dir("import-bad");
   const auto map = write_temp_file(d, "bad.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.?.\n");

@@ -177,6 +177,18 @@ TEST(Ros, ResolutionAndOriginPlaceTheObstacle) {
   for (size_t i = 0; i < 4; ++i) EXPECT_NEAR((b.env.obstacles[0].polygon[i] - want[i]).norm(), 0, 1e-12);
 }
 
+TEST(Ros, YawTurnsTheMapAboutTheOrigin) {
+  std::vector<int> px(20, 254);
+  px[1 * 5 + 2] = 0;
+  pgm("yaw.pgm", 5, 4, px);
+  const auto im = ros(ros_yaml("yaw.yaml", "yaw.pgm", "resolution: 1\norigin: [1, 1, 1.5707963267948966]\nnegate: 0\n"
+                                                      "occupied_thresh: 0.65\nfree_thresh: 0.196\n"));
+  ASSERT_EQ(im.env.obstacles.size(), 1u);
+  // Cell x 2..3, y 2..3 in the map's frame; a quarter turn about (1, 1): x -2..-1, y 3..4.
+  const geo::Ring want = {{-1, 3}, {-1, 4}, {-2, 4}, {-2, 3}};
+  for (size_t i = 0; i < 4; ++i) EXPECT_NEAR((im.env.obstacles[0].polygon[i] - want[i]).norm(), 0, 1e-12);
+}
+
 TEST(Ros, NegateSwapsFreeAndOccupied) {
   std::vector<int> px(20, 1);  // dark: free only with negate 1
   px[1 * 5 + 2] = 254;
