@@ -1,6 +1,7 @@
 #pragma once
 // World: an Environment with its spatial index, built once and then read-only,
 // shared by every thread of a sweep. Per-episode state lives elsewhere.
+#include <cstdint>
 #include <memory>
 
 #include "geometry/wall_index.hpp"
@@ -31,6 +32,14 @@ class World {
   geo::WallIndex index_;
   std::shared_ptr<const geo::WallIndex> sight_;  // null when every wall occludes
   std::vector<geo::Box> obstacle_boxes_;
+  // Obstacles by lattice cell (CSR over the boundary's box): a point query tests only the
+  // obstacles whose box meets its cell, so imported maps with many obstacles stay fast.
+  template <class F>
+  bool any_obstacle_at(Vec2 p, F&& f) const;
+  geo::Box grid_box_;
+  double grid_h_ = 1.0;  // m
+  int gnx_ = 0, gny_ = 0;
+  std::vector<std::uint32_t> grid_start_, grid_items_;
 };
 
 std::vector<geo::Segment> wall_segments(const Environment& env);
