@@ -17,7 +17,7 @@ void add_map_options(CLI::App* cmd, MapOptions& o, bool pairs_option) {
   cmd->add_option("--landmarks", o.landmarks, "auto: place corners, door jambs and wall signs; none: no landmarks")
       ->check(CLI::IsMember({"auto", "none"}))
       ->capture_default_str();
-  cmd->add_option("--door-width", o.lm.door_min_m, "Narrowest gap taken for a door, m")->capture_default_str();
+  cmd->add_option("--door-min-width", o.lm.door_min_m, "Narrowest gap taken for a door, m")->capture_default_str();
   cmd->add_option("--door-max-width", o.lm.door_max_m, "Widest gap taken for a door, m")->capture_default_str();
   cmd->add_option("--sign-spacing", o.lm.sign_spacing_m, "One wall sign per this much straight wall, m (0: none)")
       ->capture_default_str();
@@ -40,7 +40,7 @@ void finish_and_write(world::Environment env, std::vector<std::string> header, c
                       int default_pairs) {
   if (!(o.robot_radius_m > 0) || !(o.clearance_m >= 0) || !(o.goal_radius_m > 0) || !(o.lm.door_min_m >= 0) ||
       !(o.lm.door_max_m >= o.lm.door_min_m) || !(o.lm.sign_spacing_m >= 0) || !(o.lm.min_separation_m >= 0))
-    throw std::invalid_argument("lengths must be >= 0 (radii > 0, --door-max-width >= --door-width)");
+    throw std::invalid_argument("lengths must be >= 0 (radii > 0, --door-max-width >= --door-min-width)");
   if (o.landmarks == "auto") {
     std::set<std::string> ids;
     for (const auto& l : env.landmarks) ids.insert(l.id);
