@@ -1,6 +1,9 @@
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 #include "mapimport/import.hpp"
+#include "mapimport/text.hpp"
 
 namespace deixis::mapimport {
 
@@ -22,6 +25,14 @@ Imported environment_from_grid(const Grid& g, const std::string& name) {
   if (p.pockets_filled > 0)
     im.notes.push_back(fmt::format("{} free cells enclosed by blocked cells (pockets) were made solid.", p.pockets_filled));
   return im;
+}
+
+Imported grid_environment(const Grid& g, const std::string& path) {
+  try {
+    return environment_from_grid(g, stem_name(path));
+  } catch (const std::invalid_argument& e) {
+    fail(path, 0, 0, e.what());
+  }
 }
 
 }  // namespace deixis::mapimport

@@ -155,7 +155,7 @@ std::vector<Scenario> spread_over_buckets(std::vector<Scenario> s, int pairs) {
 
 Imported import_movingai(const std::string& map_path, const MovingAiOptions& opt) {
   const Grid g = read_movingai_map(map_path, opt.cell_size_m);
-  Imported im = environment_from_grid(g, stem_name(map_path));
+  Imported im = grid_environment(g, map_path);
   im.notes.insert(im.notes.begin(),
                   fmt::format("Imported from the Moving AI map {} ({} x {} cells, cell size {} m; . G S free, @ O T W "
                               "blocked; x east from the left column, y north from the bottom row).",

@@ -129,7 +129,7 @@ Imported import_ros(const RosMapSpec& spec, const RosOptions& opt) {
   for (auto b : g.blocked) free0 += b == 0;
   const long specks = remove_specks(g, opt.min_speck_area_m2);
   const long closed = close_gaps(g, opt.close_gaps_m);
-  Imported im = environment_from_grid(g, stem_name(spec.yaml_file));
+  Imported im = grid_environment(g, spec.yaml_file);
   std::vector<std::string> head = {
       fmt::format("Imported from the ROS map {} (image {}, {} x {} pixels, {} m per pixel, origin ({}, {}) yaw {} "
                   "rad at the lower-left pixel).",

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "mapimport/import.hpp"
+
 namespace deixis::mapimport {
 
 // Throws InputError with one located problem: FILE:LINE:COL: message.
@@ -16,5 +18,8 @@ std::pair<int, int> line_col(const std::string& text, size_t offset);
 std::string printable(char c);
 // The file's stem, usable as an environment name.
 std::string stem_name(const std::string& path);
+
+// environment_from_grid named after the file, a map without a free cell reported against it.
+Imported grid_environment(const Grid& g, const std::string& path);
 
 }  // namespace deixis::mapimport

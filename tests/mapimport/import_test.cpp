@@ -69,6 +69,8 @@ TEST(MovingAi, BadInputIsLocated) {
   EXPECT_EQ(error_of([&] { read_movingai_map(g, 1); }), g + ":6:4: row 1 has 3 cells, the header says width 4");
   const auto s = write_temp_file(dir(), "bad.scen", "version 1\n0\tm.map\t4\t3\t1\t1\tx\t2\t1\n");
   EXPECT_EQ(error_of([&] { read_movingai_scen(s); }), s + ":2:17: goal_x must be a whole number >= 0, got 'x'");
+  const auto full = movingai("full.map", {"@@", "@T"});
+  EXPECT_EQ(error_of([&] { import_movingai(full, {}); }), full + ": the map has no free cell");
 }
 
 std::string scen_line(int bucket, const std::string& map, int w, int h, int sx, int sy, int gx, int gy) {
