@@ -204,7 +204,7 @@ std::vector<std::string> drop_unfit(world::Environment& env, double robot_radius
   auto filter = [&](auto& v, const char* kind) {
     std::erase_if(v, [&](const auto& x) {
       if (w.in_free_space(x.at, robot_radius_m)) return false;
-      notes.push_back(fmt::format("Dropped {} {} at ({}, {}): no room for a robot of radius {} m (nearest wall {:.3f} m).",
+      notes.push_back(fmt::format("Dropped {} {} at ({:.10g}, {:.10g}): no room for a robot of radius {} m (nearest wall {:.3f} m).",
                                   kind, x.id, x.at.x(), x.at.y(), robot_radius_m,
                                   w.in_free_space(x.at, 0) ? w.walls().nearest_distance(x.at.x(), x.at.y()) : 0.0));
       return true;

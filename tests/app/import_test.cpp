@@ -91,6 +91,21 @@ TEST(Import, RosAndHouseExpoGiveValidFiles) {
   EXPECT_EQ(run_deixis({"validate", d + "/house2.yaml"}).exit_code, 0);
 }
 
+TEST(Import, StartsWithoutRoomForTheRobotAreDroppedWithANote) {
+  const std::string d = temp_dir("import-drop");
+  // 0.4 m cells: the corridor at column 1 leaves 0.2 m either side, less than crisman1993's 0.25 m radius.
+  const auto map = write_temp_file(d, "narrow.map", "type octile\nheight 5\nwidth 7\nmap\n"
+                                                    "@@@@@@@\n@.@...@\n@.@...@\n@.....@\n@@@@@@@\n");
+  const auto scen = write_temp_file(d, "narrow.scen", "version 1\n0\tnarrow.map\t7\t5\t1\t1\t4\t2\t4\n");
+  const auto r = run_deixis({"import", "movingai", map, "--scen", scen, "--cell-size", "0.4", "--out", d + "/n.yaml"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string text = read_file(d + "/n.yaml");
+  EXPECT_NE(text.find("# Dropped start s1 at (0.6, 1.4): no room for a robot of radius 0.25 m"), std::string::npos) << text;
+  EXPECT_NE(text.find("starts: []"), std::string::npos);
+  EXPECT_NE(text.find("id: \"g1\""), std::string::npos);
+  EXPECT_EQ(run_deixis({"validate", d + "/n.yaml"}).exit_code, 0);
+}
+
 TEST(Landmarks, EveryBundledEnvironmentGetsValidLandmarks) {
   const std::string d = temp_dir("landmarks-bundled");
   for (const char* name : {"office_suite", "living_room", "crisman1993_moving_target", "warehouse_hall"}) {
