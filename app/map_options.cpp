@@ -23,16 +23,18 @@ void add_map_options(CLI::App* cmd, MapOptions& o, bool pairs_option) {
       ->capture_default_str();
   cmd->add_option("--landmark-separation", o.lm.min_separation_m, "Skip a landmark this close to another, m")
       ->capture_default_str();
-  cmd->add_option("--starts", o.starts, "Sample this many starts in free space (when the source has none)");
-  cmd->add_option("--goals", o.goals, "Sample this many goals in free space (when the source has none)");
+  const auto count = CLI::Range(0, 100000);
+  cmd->add_option("--starts", o.starts, "Sample this many starts in free space (when the source has none)")->check(count);
+  cmd->add_option("--goals", o.goals, "Sample this many goals in free space (when the source has none)")->check(count);
   if (pairs_option)
-    cmd->add_option("--pairs", o.pairs, "Sample this many starts and goals (a .scen: keep this many scenarios)");
+    cmd->add_option("--pairs", o.pairs, "Sample this many starts and goals (a .scen: keep this many scenarios)")
+        ->check(count);
   cmd->add_option("--seed", o.seed, "Seed of the sampling")->capture_default_str();
   cmd->add_option("--clearance", o.clearance_m, "Sampled starts and goals keep this far from walls, m")
       ->capture_default_str();
   cmd->add_option("--goal-radius", o.goal_radius_m, "Radius of generated goals, m")->capture_default_str();
   cmd->add_option("--robot-radius", o.robot_radius_m,
-                  "Starts and goals without room for a robot this wide are dropped, m (crisman1993: 0.25)")
+                  "Starts and goals without room for a robot of this radius are dropped, m (crisman1993: 0.25)")
       ->capture_default_str();
 }
 

@@ -28,7 +28,7 @@ void add_map_options(CLI::App* cmd, MapOptions& o, bool pairs_option);
 
 // Adds landmarks (unless `none`), samples starts and goals where `sample` is
 // true, drops those without room for the robot, checks the text by reading it
-// back, and writes it. Returns the notes added.
+// back, and writes it (InputError, nothing written, when it would not validate).
 void finish_and_write(world::Environment env, std::vector<std::string> header, const MapOptions& o, bool sample,
                       int default_pairs);
 
