@@ -22,6 +22,7 @@ find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(PNG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
@@ -74,6 +75,8 @@ target_compile_definitions(deixis_common PRIVATE DEIXIS_VERSION="${PROJECT_VERSI
 deixis_module(geometry DEPS deixis_common PRIVATE_DEPS CGAL::CGAL)
 deixis_module(world DEPS deixis_geometry)
 deixis_module(render DEPS deixis_world)
+# Foreign map formats -> environments (plain data in, world::Environment out).
+deixis_module(mapimport DEPS deixis_world PRIVATE_DEPS nlohmann_json::nlohmann_json PNG::PNG)
 # The engine: no file formats, no database.
 deixis_module(robot DEPS deixis_common)
 deixis_module(sensors DEPS deixis_world deixis_robot)
@@ -93,7 +96,7 @@ deixis_module(experiment DEPS deixis_plan nlohmann_json::nlohmann_json)
 # The commands' JSON form (the text form is sim's), for the edges below.
 deixis_module(format DEPS deixis_sim nlohmann_json::nlohmann_json)
 # Edges: files, storage, execution, reports.
-deixis_module(load DEPS deixis_experiment PRIVATE_DEPS yaml-cpp)
+deixis_module(load DEPS deixis_experiment deixis_mapimport PRIVATE_DEPS yaml-cpp)
 deixis_module(store DEPS deixis_common nlohmann_json::nlohmann_json PRIVATE_DEPS SQLite::SQLite3)
 deixis_module(run DEPS deixis_load deixis_store deixis_format TBB::tbb)
 deixis_module(perf DEPS deixis_run)

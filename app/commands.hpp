@@ -15,5 +15,7 @@ void add_merge(CLI::App& app, int& exit_code);
 void add_report(CLI::App& app, int& exit_code);
 void add_compare(CLI::App& app, int& exit_code);
 void add_reproduce(CLI::App& app, int& exit_code);
+void add_import(CLI::App& app, int& exit_code);
+void add_landmarks(CLI::App& app, int& exit_code);
 
 }  // namespace deixis::app
