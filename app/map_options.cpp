@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "app/usage_error.hpp"
 #include "app/output.hpp"
 #include "common/diagnostic.hpp"
 #include "load/environment_file.hpp"
@@ -42,7 +43,7 @@ void finish_and_write(world::Environment env, std::vector<std::string> header, c
                       int default_pairs) {
   if (!(o.robot_radius_m > 0) || !(o.clearance_m >= 0) || !(o.goal_radius_m > 0) || !(o.lm.door_min_m >= 0) ||
       !(o.lm.door_max_m >= o.lm.door_min_m) || !(o.lm.sign_spacing_m >= 0) || !(o.lm.min_separation_m >= 0))
-    throw std::invalid_argument("lengths must be >= 0 (radii > 0, --door-max-width >= --door-min-width)");
+    throw UsageError("lengths must be >= 0 (radii > 0, --door-max-width >= --door-min-width)");
   if (o.landmarks == "auto") {
     std::set<std::string> ids;
     for (const auto& l : env.landmarks) ids.insert(l.id);

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "common/error.hpp"
 #include "mapimport/import.hpp"
 #include "mapimport/text.hpp"
 
@@ -13,7 +14,7 @@ namespace deixis::mapimport {
 
 Grid read_movingai_map(const std::string& path, double cell_size_m) {
   if (!(cell_size_m > 0) || !std::isfinite(cell_size_m))
-    throw std::invalid_argument(fmt::format("--cell-size must be a positive number of metres, got {}", cell_size_m));
+    throw Error(ErrorKind::bad_input, fmt::format("the cell size must be a positive number of metres, got {}", cell_size_m));
   const auto lines = read_lines(path);
   long height = -1, width = -1;
   size_t i = 0;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/error.hpp"
 #include "robot/profile.hpp"
 #include "sensors/sonar.hpp"
 #include "sim/scenario.hpp"
@@ -34,14 +35,14 @@ TEST(Substeps, TheProfileBoundIsEnforced) {
   auto p = robot::crisman1993();
   robot::set_param(p, "substeps", robot::kMaxSubsteps);
   EXPECT_EQ(p.substeps, robot::kMaxSubsteps);
-  EXPECT_THROW(robot::set_param(p, "substeps", robot::kMaxSubsteps + 1), std::invalid_argument);
+  EXPECT_THROW(robot::set_param(p, "substeps", robot::kMaxSubsteps + 1), Error);
   // The tracker's agreeing-frames count has its bound too.
   robot::set_param(p, "tracker.range_frames", robot::kMaxRangeFrames);
-  EXPECT_THROW(robot::set_param(p, "tracker.range_frames", robot::kMaxRangeFrames + 1), std::invalid_argument);
+  EXPECT_THROW(robot::set_param(p, "tracker.range_frames", robot::kMaxRangeFrames + 1), Error);
   // The other parameter-sized buffers: the sonar scan (and the mediator's
   // echo sectors) hold kMaxSonars readings, the profile's bound of sonar.count.
   robot::set_param(p, "sonar.count", sensors::kMaxSonars);
-  EXPECT_THROW(robot::set_param(p, "sonar.count", sensors::kMaxSonars + 1), std::invalid_argument);
+  EXPECT_THROW(robot::set_param(p, "sonar.count", sensors::kMaxSonars + 1), Error);
 }
 
 }  // namespace
