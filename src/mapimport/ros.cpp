@@ -45,7 +45,8 @@ GrayImage read_pgm(const std::string& path, const std::string& s) {
   img.width = static_cast<int>(w);
   img.height = static_cast<int>(h);
   img.pixels.resize(static_cast<size_t>(w * h));
-  auto scale = [&](long v) { return static_cast<std::uint8_t>(maxval == 255 ? v : (v * 255 + maxval / 2) / maxval); };
+  const long top = maxval;  // a copy: clang 14 cannot capture a structured binding
+  auto scale = [top](long v) { return static_cast<std::uint8_t>(top == 255 ? v : (v * 255 + top / 2) / top); };
   if (ascii) {
     for (auto& p : img.pixels) {
       const auto [v, pos] = number("next pixel value");

@@ -17,33 +17,6 @@
 
 namespace deixis::paper {
 
-int reversals(const std::vector<double>& v, double band) {
-  if (v.empty()) return 0;
-  int n = 0, dir = 0;
-  double hi = v[0], lo = v[0];
-  for (double x : v) {
-    if (dir == 0) {
-      hi = std::max(hi, x);
-      lo = std::min(lo, x);
-      if (x < hi - band) dir = -1, lo = x;
-      else if (x > lo + band) dir = 1, hi = x;
-    } else if (dir > 0) {
-      if (x > hi) hi = x;
-      else if (x < hi - band) ++n, dir = -1, lo = x;
-    } else {
-      if (x < lo) lo = x;
-      else if (x > lo + band) ++n, dir = 1, hi = x;
-    }
-  }
-  return n;
-}
-
-double total_variation(const std::vector<double>& v) {
-  double s = 0;
-  for (size_t i = 1; i < v.size(); ++i) s += std::abs(v[i] - v[i - 1]);
-  return s;
-}
-
 bool Report::all_hold() const {
   return std::all_of(claims.begin(), claims.end(), [](const Claim& c) { return c.holds; });
 }

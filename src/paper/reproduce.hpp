@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/series.hpp"
 #include "sim/episode.hpp"
 
 namespace deixis::paper {
@@ -90,9 +91,8 @@ Report reproduce(const Options& opt);
 std::string markdown(const Report& r);
 std::string html(const Report& r);
 
-// Motion measures (docs/stability.md): direction reversals with a
-// hysteresis band, and total variation, of a sampled angle in degrees.
-int reversals(const std::vector<double>& v, double band);
-double total_variation(const std::vector<double>& v);
+// Motion measures (docs/stability.md): common/series.hpp.
+using deixis::reversals;
+using deixis::total_variation;
 
 }  // namespace deixis::paper

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/angles.hpp"
+#include "common/series.hpp"
 #include "experiment/overrides.hpp"
 #include "load/environment_file.hpp"
 #include "load/primitives_file.hpp"
@@ -58,36 +59,8 @@ struct Scenario {
   }
 };
 
-// Direction reversals of a sampled signal, with hysteresis: a reversal is
-// counted when the signal moves back by more than `band` from its last
-// extreme. The band keeps pixel-quantization dither (a pixel is 0.19 deg)
-// from counting; a real swing of the joint exceeds it.
-inline int reversals(const std::vector<double>& v, double band) {
-  if (v.empty()) return 0;
-  int n = 0, dir = 0;  // dir: +1 rising, -1 falling, 0 not yet moved by a band
-  double hi = v[0], lo = v[0];
-  for (double x : v) {
-    if (dir == 0) {
-      hi = std::max(hi, x);
-      lo = std::min(lo, x);
-      if (x < hi - band) dir = -1, lo = x;
-      else if (x > lo + band) dir = 1, hi = x;
-    } else if (dir > 0) {
-      if (x > hi) hi = x;
-      else if (x < hi - band) ++n, dir = -1, lo = x;
-    } else {
-      if (x < lo) lo = x;
-      else if (x > lo + band) ++n, dir = 1, hi = x;
-    }
-  }
-  return n;
-}
-
-inline double total_variation(const std::vector<double>& v) {
-  double s = 0;
-  for (size_t i = 1; i < v.size(); ++i) s += std::abs(v[i] - v[i - 1]);
-  return s;
-}
+using deixis::reversals;  // common/series.hpp
+using deixis::total_variation;
 
 // Degrees, one value per control step.
 inline std::vector<double> head_pan_deg(const std::vector<sim::TraceRow>& t) {
