@@ -107,7 +107,9 @@ TEST(Budgets, ExpansionBudgetOfOneGivesUnknownNeverAFalseProof) {
   int unknown = 0;
   for (const auto& t : db.tasks({.episodes = true})) {
     const std::string key = t.key.environment + "/" + t.key.start + "/" + t.key.goal + "/" + t.key.primitive_set;
-    if (t.plan.status == "no_plan") EXPECT_EQ(wide_status[key], "no_plan") << key << ": a budget's end taken as proof";
+    if (t.plan.status == "no_plan") {
+      EXPECT_EQ(wide_status[key], "no_plan") << key << ": a budget's end taken as proof";
+    }
     if (t.plan.status != "budget_exhausted") continue;
     ++unknown;
     EXPECT_EQ(t.plan.budget, "max_expansions");

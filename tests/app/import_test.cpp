@@ -115,8 +115,12 @@ TEST(Landmarks, EveryBundledEnvironmentGetsValidLandmarks) {
     EXPECT_EQ(run_deixis({"validate", out}).exit_code, 0) << name;
     const std::string text = read_file(out);
     EXPECT_NE(text.find("id: \"corner_1\""), std::string::npos) << name;
-    if (std::string(name) == "office_suite") EXPECT_NE(text.find("id: \"jamb_1a\""), std::string::npos);
-    if (std::string(name) == "crisman1993_moving_target") EXPECT_NE(text.find("motion: {type: spiral"), std::string::npos);
+    if (std::string(name) == "office_suite") {
+      EXPECT_NE(text.find("id: \"jamb_1a\""), std::string::npos);
+    }
+    if (std::string(name) == "crisman1993_moving_target") {
+      EXPECT_NE(text.find("motion: {type: spiral"), std::string::npos);
+    }
   }
 }
 
