@@ -6,9 +6,12 @@
 // current state (sight line, tracking range, facing side) within reach of the
 // head.
 //
-// The search is A* on the number of commands with an admissible bound
-// (docs/planner.md): the Euclidean distance to the goal disc over the farthest
-// one command can move the robot. It is complete within its bounds: it ends
+// The search is lazy A* on the number of commands (a command is simulated
+// when it reaches the top of the open list) with an admissible bound
+// (docs/planner.md): the straight-line distance to the goal disc over the
+// farthest one command can move the robot, and its end radius around its
+// target; commands beyond either bound are not counted (the model). It is
+// complete within its bounds: it ends
 // with a plan, with a proof that no command sequence of at most max_commands
 // reaches the goal (no_plan), or, when a budget ran out first, with "unknown"
 // (budget_exhausted). Complete candidate plans are validated with noisy
