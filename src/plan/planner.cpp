@@ -314,10 +314,14 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
   using Item = std::tuple<int, int, double, double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   auto commands_to = [&](double gap_m) { return D > 0 ? static_cast<int>(std::ceil(gap_m / D - 1e-9)) : 0; };
-  auto target_gap = [&](const Node& from, const sim::Command& c) {
+  // A command's target point at time t: its landmark, or the midpoint of two.
+  auto target = [&](const sim::Command& c, double t) {
     std::vector<const world::Landmark*> ls;
     for (const auto& id : c.landmarks) ls.push_back(env.find_landmark(id));
-    const world::Vec2 t = sim_.target_point(ls, from.state.time);
+    return sim_.target_point(ls, t);
+  };
+  auto target_gap = [&](const Node& from, const sim::Command& c) {
+    const world::Vec2 t = target(c, from.state.time);
     return std::max(0.0, std::hypot(t.x() - goal.at.x(), t.y() - goal.at.y()) - goal.radius);
   };
   // What a command could do at best: end within its end radius of its target
@@ -370,9 +374,7 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     if (e.outcome != sim::Outcome::reached) continue;
     {  // The model's bounds (Primitive::reach, end_radius): a command beyond them is not counted.
       const auto* pe = sim_.catalog().find(c.primitive);
-      std::vector<const world::Landmark*> ls;
-      for (const auto& id : c.landmarks) ls.push_back(env.find_landmark(id));
-      const world::Vec2 t = sim_.target_point(ls, e.end.time);
+      const world::Vec2 t = target(c, e.end.time);
       const double moved = std::hypot(e.end.x - from.state.x, e.end.y - from.state.y);
       const double off = std::hypot(e.end.x - t.x(), e.end.y - t.y());
       const double R = pe->impl->end_radius(pe->params, sim_.profile().tracking_range);
