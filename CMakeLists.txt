@@ -53,21 +53,35 @@ if(NOT DEIXIS_GIT_VERSION)
   set(DEIXIS_GIT_VERSION "unknown")
 endif()
 
-# One static library per module under src/; a module links only the modules
-# listed before it (DESIGN.md), so dependencies point one way.
+# One static library per module: its public headers in include/deixis/<name>/,
+# its sources and private headers in src/<name>/. A module links only the
+# modules listed before it (DESIGN.md), so dependencies point one way.
+#
+# The public face is enforced, not a convention: each module gets its own
+# include root (build/include/<name>/deixis/<name>, a link to
+# include/deixis/<name>), given PUBLIC, so a target sees exactly the public
+# headers of the modules it links; src/<name>/ is PRIVATE, so a private
+# header (included by bare name) is found only inside its module and its own
+# test suite. tests/layering/ checks both.
 function(deixis_module name)
   cmake_parse_arguments(M "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  set(root ${CMAKE_BINARY_DIR}/include/${name})
+  file(MAKE_DIRECTORY ${root}/deixis)
+  if(NOT EXISTS ${root}/deixis/${name})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/include/deixis/${name} ${root}/deixis/${name} SYMBOLIC)
+  endif()
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   if(srcs)
     add_library(deixis_${name} STATIC ${srcs})
-    target_include_directories(deixis_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+    target_include_directories(deixis_${name} PUBLIC ${root} PRIVATE ${CMAKE_SOURCE_DIR}/src/${name})
     target_link_libraries(deixis_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
     set_target_properties(deixis_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  else()  # header-only (or not yet written) module
+  else()  # header-only module
     add_library(deixis_${name} INTERFACE)
-    target_include_directories(deixis_${name} INTERFACE ${CMAKE_SOURCE_DIR}/src)
+    target_include_directories(deixis_${name} INTERFACE ${root})
     target_link_libraries(deixis_${name} INTERFACE ${M_DEPS})
   endif()
+  set_property(GLOBAL APPEND PROPERTY DEIXIS_MODULES ${name})
 endfunction()
 
 deixis_module(common DEPS Eigen3::Eigen fmt::fmt PRIVATE_DEPS PkgConfig::XXHASH)

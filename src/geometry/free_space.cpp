@@ -10,7 +10,7 @@
 // normals), and (b) arcs between consecutive tangent points on one circle.
 // An offset edge is itself the bitangent of its two end circles. Plain doubles
 // throughout: no CGAL needed (docs/reference-path.md says why).
-#include "geometry/free_space.hpp"
+#include "deixis/geometry/free_space.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,10 +20,10 @@
 #include <string>
 #include <utility>
 
-#include "common/error.hpp"
-#include "geometry/polygon.hpp"
-#include "geometry/primitives.hpp"
-#include "geometry/wall_index.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/geometry/primitives.hpp"
+#include "deixis/geometry/wall_index.hpp"
 
 namespace deixis::geo {
 namespace {
@@ -102,6 +102,12 @@ Ring cleaned(const Ring& in, bool ccw) {
 }
 
 }  // namespace
+
+// The path queries' way to the graph (FreeSpace::Impl is private to the class).
+struct FreeSpaceQueries {
+  using Graph = FreeSpace::Impl;
+  static const Graph* impl(const FreeSpace& fs) { return fs.impl_.get(); }
+};
 
 struct FreeSpace::Impl {
   double r = 0;
@@ -364,7 +370,7 @@ namespace {
 // A query: the base graph plus the query points (starts, then goals) with
 // their tangent points, each attached once; then one Dijkstra per start (A*
 // for a lone pair). Query points are sinks: a path never runs through another.
-std::vector<std::vector<ReferencePath>> solve(const FreeSpace::Impl& fs, const std::vector<Vec2>& starts,
+std::vector<std::vector<ReferencePath>> solve(const FreeSpaceQueries::Graph& fs, const std::vector<Vec2>& starts,
                                               const std::vector<Vec2>& goals) {
   std::vector<std::vector<ReferencePath>> out(starts.size(), std::vector<ReferencePath>(goals.size()));
   const auto nb = static_cast<std::uint32_t>(fs.nodes.size());
@@ -522,19 +528,19 @@ std::vector<std::vector<ReferencePath>> blocked(size_t ns, size_t ng) {
 }  // namespace
 
 ReferencePath shortest_path(const FreeSpace& fs, Vec2 from, Vec2 to) {
-  if (!fs.impl()) return blocked(1, 1)[0][0];
-  return solve(*fs.impl(), {from}, {to})[0][0];
+  if (!FreeSpaceQueries::impl(fs)) return blocked(1, 1)[0][0];
+  return solve(*FreeSpaceQueries::impl(fs), {from}, {to})[0][0];
 }
 
 std::vector<ReferencePath> shortest_paths(const FreeSpace& fs, Vec2 from, const std::vector<Vec2>& goals) {
-  if (!fs.impl()) return blocked(1, goals.size())[0];
-  return solve(*fs.impl(), {from}, goals)[0];
+  if (!FreeSpaceQueries::impl(fs)) return blocked(1, goals.size())[0];
+  return solve(*FreeSpaceQueries::impl(fs), {from}, goals)[0];
 }
 
 std::vector<std::vector<ReferencePath>> path_matrix(const FreeSpace& fs, const std::vector<Vec2>& starts,
                                                     const std::vector<Vec2>& goals) {
-  if (!fs.impl()) return blocked(starts.size(), goals.size());
-  return solve(*fs.impl(), starts, goals);
+  if (!FreeSpaceQueries::impl(fs)) return blocked(starts.size(), goals.size());
+  return solve(*FreeSpaceQueries::impl(fs), starts, goals);
 }
 
 }  // namespace deixis::geo

@@ -4,13 +4,11 @@
 #include <cmath>
 #include <functional>
 
-#include "geometry/free_space.hpp"
-#include "load/environment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "plan/planner.hpp"
-#include "primitives/catalog.hpp"
-#include "robot/profile.hpp"
+#include "deixis/geometry/free_space.hpp"
+#include "deixis/plan/planner.hpp"
+#include "deixis/primitives/catalog.hpp"
+#include "deixis/robot/profile.hpp"
+#include "support/fixtures.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {
@@ -27,9 +25,9 @@ struct Fixture {
 
   // bundled_profile: the robot and catalog files (catalog/), else the built-in defaults.
   explicit Fixture(const std::string& file, bool bundled_profile = false)
-      : env(load::load_environment(test::source_path(file.find('/') == std::string::npos ? "tests/data/plan/" + file : file))),
-        robot(bundled_profile ? load::load_robot(test::source_path("catalog/robots/crisman1993.yaml")) : robot::crisman1993()),
-        catalog(bundled_profile ? load::load_primitive_catalog(test::source_path("catalog/primitives.yaml"))
+      : env(test::environment((file.find('/') == std::string::npos ? "tests/data/plan/" + file : file))),
+        robot(bundled_profile ? test::robot_profile() : robot::crisman1993()),
+        catalog(bundled_profile ? test::primitive_catalog()
                                 : primitives::default_catalog()),
         world(env),
         sim(world, robot, catalog),

@@ -2,19 +2,18 @@
 // section 5, Figures 8 and 9), found by the planner with approaches only.
 #include <gtest/gtest.h>
 
-#include "geometry/free_space.hpp"
-#include "load/environment_file.hpp"
-#include "plan/planner.hpp"
-#include "primitives/catalog.hpp"
-#include "robot/profile.hpp"
-#include "support/test_paths.hpp"
+#include "deixis/geometry/free_space.hpp"
+#include "deixis/plan/planner.hpp"
+#include "deixis/primitives/catalog.hpp"
+#include "deixis/robot/profile.hpp"
+#include "support/fixtures.hpp"
 
 namespace deixis {
 namespace {
 
 class SnellRoutes : public ::testing::Test {
  protected:
-  world::Environment env = load::load_environment(test::source_path("environments/snell_third_floor.yaml"));
+  world::Environment env = test::environment("environments/snell_third_floor.yaml");
   world::World world{env};
   robot::RobotProfile robot = robot::crisman1993();
   primitives::Catalog catalog = primitives::default_catalog();

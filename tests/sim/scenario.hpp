@@ -11,18 +11,15 @@
 #include <utility>
 #include <vector>
 
-#include "common/angles.hpp"
-#include "common/series.hpp"
-#include "experiment/overrides.hpp"
-#include "load/environment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "sim/episode.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/series.hpp"
+#include "deixis/sim/episode.hpp"
+#include "support/fixtures.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::simtest {
 
-using Overrides = std::vector<std::pair<std::string, double>>;
+using Overrides = test::Overrides;
 
 struct Scenario {
   std::unique_ptr<world::World> world;
@@ -32,10 +29,10 @@ struct Scenario {
 
   // env: a path relative to the checkout, e.g. "environments/crisman1993_open_field.yaml".
   explicit Scenario(const std::string& env, const Overrides& overrides = {})
-      : world(std::make_unique<world::World>(load::load_environment(test::source_path(env)))),
-        robot(load::load_robot(test::source_path("catalog/robots/crisman1993.yaml"))),
-        catalog(load::load_primitive_catalog(test::source_path("catalog/primitives.yaml"))) {
-    for (const auto& [k, v] : overrides) experiment::apply_override(robot, catalog, k, v);
+      : world(std::make_unique<world::World>(test::environment(env))),
+        robot(test::robot_profile()),
+        catalog(test::primitive_catalog()) {
+    test::apply_overrides(robot, catalog, overrides);
     sim = std::make_unique<sim::Simulator>(*world, robot, catalog);
   }
 

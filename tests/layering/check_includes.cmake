@@ -1,0 +1,20 @@
+# Fails when a source reaches around the public faces: an include with ".."
+# or "src/" in its path, or a public header including a bare (private) name.
+file(GLOB_RECURSE files ${SRC}/src/*.cpp ${SRC}/src/*.hpp ${SRC}/include/*.hpp ${SRC}/app/*.?pp
+     ${SRC}/tests/*.?pp ${SRC}/bench/*.?pp ${SRC}/fuzz/*.?pp)
+set(bad "")
+foreach(f ${files})
+  file(STRINGS ${f} lines REGEX "^#include \"")
+  foreach(l ${lines})
+    if(l MATCHES "\\.\\./|\"src/")
+      string(APPEND bad "${f}: ${l}\n")
+    elseif(f MATCHES "/include/deixis/" AND NOT l MATCHES "^#include \"deixis/")
+      string(APPEND bad "${f}: ${l} (a public header includes public headers only)\n")
+    endif()
+  endforeach()
+endforeach()
+if(bad)
+  message(FATAL_ERROR "includes around the public faces:\n${bad}")
+endif()
+list(LENGTH files n)
+message(STATUS "includes of ${n} files checked")
