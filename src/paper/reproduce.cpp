@@ -251,42 +251,30 @@ Series trace_series(const std::string& name, const sim::EpisodeResult& r, double
   return s;
 }
 
-}  // namespace
+// The noise settings every claim is run under: noise off, then seeds 1-3.
+struct RunKey {
+  bool noise;
+  std::uint64_t seed;
+};
+constexpr RunKey kRunKeys[] = {{false, 1}, {true, 1}, {true, 2}, {true, 3}};
+const char* const kRunsNote = " (each field: noise off and seeds 1-3)";
 
-Options default_options(const std::string& source_dir) {
-  Options o;
-  o.source_dir = source_dir;
-  o.figure6_fields = {{"fig6_crates_a", figure6_field_yaml("fig6_crates_a", {{3.8, 0.75, 1}, {7.5, 1.1, -1}})},
-                      {"fig6_crates_b", figure6_field_yaml("fig6_crates_b", {{5.5, 0.8, 1}, {8.5, 0.6, 1}})}};
-  o.figure7_fields = {
-      {"fig7_polyline", moving_field_yaml("fig7_polyline", 10, 7, "{type: polyline, path: [[12, 2], [9, -3]], speed: 1.0}")},
-      {"fig7_spiral_ccw",
-       moving_field_yaml("fig7_spiral_ccw", 9, 6, "{type: spiral, center: [9, 1], end: [4, -1], duration_s: 15, direction: ccw}")}};
-  return o;
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? "; " : "") + v[i];
+  return s;
 }
 
-Report reproduce(const Options& opt) {
-  Ctx c{opt, load::load_robot(opt.source_dir + "/" + opt.robot),
-        load::load_primitive_catalog(opt.source_dir + "/catalog/primitives.yaml")};
-  Report rep;
-
-  // ---------------------------------------------------------------- Figure 4-6
-  std::vector<Field> fields6;
-  fields6.push_back(field_from_file(c, "environments/crisman1993_open_field.yaml"));
-  for (const auto& [name, text] : opt.figure6_fields) fields6.push_back(field_from_text(name, text));
-  struct RunKey {
-    bool noise;
-    std::uint64_t seed;
-  };
-  const RunKey keys[] = {{false, 1}, {true, 1}, {true, 2}, {true, 3}};
-
+// Figures 4-6 (section 4.5) and the corner sonar (4.4.2): the stationary
+// target approached on each field; returns the nominal run of the first.
+Episode claims_4_to_6(const Ctx& c, const std::vector<Field>& fields6, Report& rep) {
   std::vector<std::string> t_all, clear_all, smooth_all, sum_all, head_all, corner_all;
   bool arrival_ok = true, smooth_ok = true, sum_ok = true, head_ok = true, corners_ok = true;
   const double base_limit = rad2deg(c.robot.base.max_velocity);
   Episode fig6_nominal;
   for (const auto& f : fields6) {
     std::vector<double> times, sums, peaks, lates, clears;
-    for (const auto& k : keys) {
+    for (const auto& k : kRunKeys) {
       const auto e = run(c, f, "approach:target", {}, k.noise, k.seed);
       const auto m = measure6(e);
       if (&f == &fields6.front() && !k.noise) fig6_nominal = e;
@@ -308,7 +296,7 @@ Report reproduce(const Options& opt) {
     head_all.push_back(fmt::format("{}: peak {}, then at most {}", f.name, fmt_list(peaks, "{:.1f}"), fmt_list(lates, "{:.1f}")));
     // The paper's corner sonar (4.4.2) on the same run.
     std::vector<double> ct;
-    for (const auto& k : keys) {
+    for (const auto& k : kRunKeys) {
       const auto m = measure6(run(c, f, "approach:target", {}, k.noise, k.seed, true));
       corners_ok = corners_ok && m.reached && m.min_clear > 0 && m.time >= 3.6 - 1e-9 && m.time <= 5.4 + 1e-9;
       ct.push_back(m.time);
@@ -316,353 +304,384 @@ Report reproduce(const Options& opt) {
     }
     corner_all.push_back(fmt::format("{}: {} s", f.name, fmt_list(ct, "{:.1f}")));
   }
-  auto join = [](const std::vector<std::string>& v) {
-    std::string s;
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? "; " : "") + v[i];
-    return s;
-  };
-  const std::string runs_note = " (each field: noise off and seeds 1-3)";
   rep.claims.push_back({"fig6.arrival", "4.5, Fig. 4, 6", "the stationary target at (10, 7) is reached without collision",
-                        "about 4.5 s, no collision", join(t_all) + runs_note, "reached, no collision, 3.6-5.4 s",
+                        "about 4.5 s, no collision", join(t_all) + kRunsNote, "reached, no collision, 3.6-5.4 s",
                         "7.6 s on crisman1993_open_field; 6.4 s with two low crates; 5.4 s with no obstacles", arrival_ok});
   rep.claims.push_back({"fig6.smooth", "4.5, Fig. 6", "smooth forward trajectories (nonholonomic)", "smooth, no stop",
                         fmt::format("lowest cruising speed {} m/s; heading rate within the base's {:.0f} deg/s", join(smooth_all), base_limit),
                         "never below 1 m/s between reaching 1 m/s and the last 1.5 m; heading rate <= base limit",
                         "not measured", smooth_ok});
   rep.claims.push_back({"fig4.equal_opposite", "4.5, Fig. 4", "camera pans equal in magnitude and opposite in sign from about 1 s",
-                        "|left + right| about 0", join(sum_all) + " deg" + runs_note,
+                        "|left + right| about 0", join(sum_all) + " deg" + kRunsNote,
                         "mean |left + right| <= 3 deg from 1.5 s to arrival", "7-9.5 deg", sum_ok});
   rep.claims.push_back({"fig5.head", "4.5, Fig. 5", "head pan never reaches the 40 deg bearing; zero from about 1 s",
                         "peak below 40 deg, then 0", join(head_all) + " deg",
                         fmt::format("peak below the initial bearing ({:.1f} deg); |head pan| <= 5 deg from 1.5 s", kInitialBearingDeg),
                         "peak 25.5 deg, then -28..+34 deg on the obstacle run", head_ok});
   rep.claims.push_back({"sonar.corners", "4.4.2", "sonar simulated from the polygon corners", "the Fig. 6 result",
-                        join(corner_all) + runs_note, "as fig6.arrival, with sonar.model: corners",
+                        join(corner_all) + kRunsNote, "as fig6.arrival, with sonar.model: corners",
                         "target_lost at 4.1 s", corners_ok});
 
-  // Vergence at arrival: approach run to the target itself, as the paper's run.
-  {
-    const auto& f = fields6.front();
-    const auto e = run(c, f, "approach:target", {{"primitives.approach.stop_distance_m", 0.05}}, false, 1);
-    const double d60 = c.robot.stereo_baseline / 2 / std::tan(deg2rad(60));
-    double l = 0, r = 0, t = -1;
-    for (const auto& row : e.r.trace)
-      if (std::hypot(row.x - row.target_x, row.y - row.target_y) <= d60) {
-        l = rad2deg(row.cam_left), r = rad2deg(row.cam_right), t = row.t;
-        break;
-      }
-    const bool ok = t > 0 && std::abs(-l - 60) <= 10 && std::abs(r - 60) <= 10;
-    rep.claims.push_back({"fig4.verged", "4.5, Fig. 4", "verged at -60 / +60 deg on arrival (run to the target)",
-                          "-60 / +60 deg",
-                          t > 0 ? fmt::format("{:.1f} / {:+.1f} deg at {:.1f} s, {:.3f} m from the target (then {})", l, r, t, d60,
-                                              sim::to_string(e.r.outcome))
-                                : "never came within that distance",
-                          fmt::format("60 +- 10 deg each when the robot first comes within {:.3f} m (b/2 / tan 60)", d60),
-                          "+-8.4 deg at the 1 m stop (and 27 deg at 0.09 m: the cameras could not keep up)", ok});
-    Figure fig{"fig4_pans_to_target", "Camera pans, approach run to the target (cf. Fig. 4)", "t (s)", "deg", ""};
-    fig.svg = line_chart(fig.title, "time (s)", "pan (deg)",
-                         {trace_series("left camera", e.r, &sim::TraceRow::cam_left),
-                          trace_series("right camera", e.r, &sim::TraceRow::cam_right)},
-                         {{60, "+60"}, {-60, "-60"}});
-    rep.figures.push_back(std::move(fig));
-  }
-  // Figures 4-6 of the nominal run.
-  {
-    const auto& e = fig6_nominal.r;
-    Series sum{"left + right", {}};
-    for (const auto& row : e.trace) sum.xy.emplace_back(row.t, rad2deg(row.cam_left + row.cam_right));
-    rep.figures.push_back({"fig4_pans", "Camera pans against time, crisman1993_open_field (cf. Fig. 4)", "", "",
-                           line_chart("Camera pans, Figure 6 run (cf. Fig. 4)", "time (s)", "pan (deg)",
-                                      {trace_series("left camera", e, &sim::TraceRow::cam_left),
-                                       trace_series("right camera", e, &sim::TraceRow::cam_right), sum})});
-    rep.figures.push_back({"fig5_head", "Head pan against time (cf. Fig. 5)", "", "",
-                           line_chart("Head pan, Figure 6 run (cf. Fig. 5)", "time (s)", "head pan (deg)",
-                                      {trace_series("head pan", e, &sim::TraceRow::head_pan)},
-                                      {{kInitialBearingDeg, "initial bearing"}, {5, "+5"}, {-5, "-5"}})});
-    std::vector<std::pair<std::string, const sim::EpisodeResult*>> runs{{"noise off", &e}};
-    rep.figures.push_back({"fig6_path", "Path of the robot (cf. Fig. 6)", "", "", path_figure(fields6.front(), runs, false)});
-    for (size_t i = 1; i < fields6.size(); ++i) {
-      const auto extra = run(c, fields6[i], "approach:target", {}, false, 1);
-      std::vector<std::pair<std::string, const sim::EpisodeResult*>> rr{{"noise off", &extra.r}};
-      rep.figures.push_back({"fig6_path_" + fields6[i].name, "Path on " + fields6[i].name, "", "",
-                             path_figure(fields6[i], rr, false)});
-    }
-  }
+  return fig6_nominal;
+}
 
-  // ---------------------------------------------------------------- Figure 7
-  {
-    std::vector<Field> fields7;
-    fields7.push_back(field_from_file(c, "environments/crisman1993_moving_target.yaml"));
-    for (const auto& [name, text] : opt.figure7_fields) fields7.push_back(field_from_text(name, text));
+// Vergence at arrival: an approach run to the target itself, as the paper's run.
+void vergence_claim(const Ctx& c, const Field& f, Report& rep) {
+  const auto e = run(c, f, "approach:target", {{"primitives.approach.stop_distance_m", 0.05}}, false, 1);
+  const double d60 = c.robot.stereo_baseline / 2 / std::tan(deg2rad(60));
+  double l = 0, r = 0, t = -1;
+  for (const auto& row : e.r.trace)
+    if (std::hypot(row.x - row.target_x, row.y - row.target_y) <= d60) {
+      l = rad2deg(row.cam_left), r = rad2deg(row.cam_right), t = row.t;
+      break;
+    }
+  const bool ok = t > 0 && std::abs(-l - 60) <= 10 && std::abs(r - 60) <= 10;
+  rep.claims.push_back({"fig4.verged", "4.5, Fig. 4", "verged at -60 / +60 deg on arrival (run to the target)",
+                        "-60 / +60 deg",
+                        t > 0 ? fmt::format("{:.1f} / {:+.1f} deg at {:.1f} s, {:.3f} m from the target (then {})", l, r, t, d60,
+                                            sim::to_string(e.r.outcome))
+                              : "never came within that distance",
+                        fmt::format("60 +- 10 deg each when the robot first comes within {:.3f} m (b/2 / tan 60)", d60),
+                        "+-8.4 deg at the 1 m stop (and 27 deg at 0.09 m: the cameras could not keep up)", ok});
+  Figure fig{"fig4_pans_to_target", "Camera pans, approach run to the target (cf. Fig. 4)", "t (s)", "deg", ""};
+  fig.svg = line_chart(fig.title, "time (s)", "pan (deg)",
+                       {trace_series("left camera", e.r, &sim::TraceRow::cam_left),
+                        trace_series("right camera", e.r, &sim::TraceRow::cam_right)},
+                       {{60, "+60"}, {-60, "-60"}});
+  rep.figures.push_back(std::move(fig));
+}
+
+// Figures 4-6 of the nominal run, and the paths on the other fields.
+void figures_4_to_6(const Ctx& c, const std::vector<Field>& fields6, const Episode& fig6_nominal, Report& rep) {
+  const auto& e = fig6_nominal.r;
+  Series sum{"left + right", {}};
+  for (const auto& row : e.trace) sum.xy.emplace_back(row.t, rad2deg(row.cam_left + row.cam_right));
+  rep.figures.push_back({"fig4_pans", "Camera pans against time, crisman1993_open_field (cf. Fig. 4)", "", "",
+                         line_chart("Camera pans, Figure 6 run (cf. Fig. 4)", "time (s)", "pan (deg)",
+                                    {trace_series("left camera", e, &sim::TraceRow::cam_left),
+                                     trace_series("right camera", e, &sim::TraceRow::cam_right), sum})});
+  rep.figures.push_back({"fig5_head", "Head pan against time (cf. Fig. 5)", "", "",
+                         line_chart("Head pan, Figure 6 run (cf. Fig. 5)", "time (s)", "head pan (deg)",
+                                    {trace_series("head pan", e, &sim::TraceRow::head_pan)},
+                                    {{kInitialBearingDeg, "initial bearing"}, {5, "+5"}, {-5, "-5"}})});
+  std::vector<std::pair<std::string, const sim::EpisodeResult*>> runs{{"noise off", &e}};
+  rep.figures.push_back({"fig6_path", "Path of the robot (cf. Fig. 6)", "", "", path_figure(fields6.front(), runs, false)});
+  for (size_t i = 1; i < fields6.size(); ++i) {
+    const auto extra = run(c, fields6[i], "approach:target", {}, false, 1);
+    std::vector<std::pair<std::string, const sim::EpisodeResult*>> rr{{"noise off", &extra.r}};
+    rep.figures.push_back({"fig6_path_" + fields6[i].name, "Path on " + fields6[i].name, "", "",
+                           path_figure(fields6[i], rr, false)});
+  }
+}
+
+// Figure 7: the moving target intercepted.
+void figure_7(const Ctx& c, Report& rep) {
+  std::vector<Field> fields7;
+  fields7.push_back(field_from_file(c, "environments/crisman1993_moving_target.yaml"));
+  for (const auto& [name, text] : c.opt.figure7_fields) fields7.push_back(field_from_text(name, text));
+  bool ok = true;
+  std::vector<std::string> parts;
+  for (const auto& f : fields7) {
+    const auto* target = f.world->env().find_landmark("target");
+    std::vector<double> closest;
+    for (const auto& k : kRunKeys) {
+      const auto e = run(c, f, "approach:target", {}, k.noise, k.seed);
+      double best = 1e9;
+      for (const auto& row : e.r.trace) {
+        const auto a = world::landmark_position(*target, row.t), b = world::landmark_position(*target, row.t + 0.1);
+        if ((a - b).norm() < 1e-6) continue;  // at rest: no longer an interception
+        best = std::min(best, std::hypot(row.x - row.target_x, row.y - row.target_y));
+      }
+      const bool fine = e.r.outcome != sim::Outcome::collision && e.r.outcome != sim::Outcome::target_lost;
+      ok = ok && fine && best <= 1.25;
+      closest.push_back(best);
+      if (!fine) parts.push_back(fmt::format("{} {}: {}", f.name, run_name(k.noise, k.seed), sim::to_string(e.r.outcome)));
+      if (&f == &fields7.front() && !k.noise) {
+        std::vector<std::pair<std::string, const sim::EpisodeResult*>> rr{{"noise off", &e.r}};
+        rep.figures.push_back({"fig7_path", "Pursuit of the moving target (cf. Fig. 7; grey: the target every 0.5 s)",
+                               "", "", path_figure(f, rr, true)});
+      }
+    }
+    parts.push_back(fmt::format("{}: closest {} m", f.name, fmt_list(closest, "{:.2f}")));
+  }
+  rep.claims.push_back({"fig7.intercept", "4.5, Fig. 7", "the moving target is correctly intercepted", "intercepted",
+                        join(parts) + kRunsNote, "within 1.25 m of the target while it still moves; no collision, not lost",
+                        "trails at 1.47-1.49 m from 6.6 s until the target stops", ok});
+}
+
+// Figures 8 and 9 (section 5): the Snell routes by their commands.
+void figures_8_9(const Ctx& c, Report& rep) {
+  const Field snell = field_from_file(c, "environments/snell_third_floor.yaml");
+  struct Route {
+    const char* id;
+    const char* fig;
+    const char* claim;
+    const char* goal;
+    const char* commands;
+  };
+  const Route routes[] = {
+      {"fig8.route", "5, Fig. 8", "elevators to the Snell-Dana doorway in three approaches (vending machine sign, doorknob, door sign)",
+       "snell_dana_doorway", "approach:vending_machine_sign,approach:doorknob,approach:door_sign"},
+      {"fig9.route", "5, Fig. 9", "elevators to the office in four approaches (fire alarm, office door sign, fire alarm, poster)",
+       "office", "approach:fire_alarm_1,approach:office_door_sign,approach:fire_alarm_2,approach:office_poster"}};
+  for (const auto& rt : routes) {
+    const auto* goal = snell.world->env().find_goal(rt.goal);
+    const auto* start = snell.world->env().find_start("elevators");
+    if (!goal || !start) throw std::invalid_argument("snell_third_floor: no elevators start or goal");
+    auto robot = c.robot;
+    auto cat = c.catalog;
+    const sim::Simulator sim(*snell.world, robot, cat);
+    std::string err;
+    const auto cmds = sim::parse_commands(rt.commands, &err);
     bool ok = true;
     std::vector<std::string> parts;
-    for (const auto& f : fields7) {
-      const auto* target = f.world->env().find_landmark("target");
-      std::vector<double> closest;
-      for (const auto& k : keys) {
-        const auto e = run(c, f, "approach:target", {}, k.noise, k.seed);
-        double best = 1e9;
-        for (const auto& row : e.r.trace) {
-          const auto a = world::landmark_position(*target, row.t), b = world::landmark_position(*target, row.t + 0.1);
-          if ((a - b).norm() < 1e-6) continue;  // at rest: no longer an interception
-          best = std::min(best, std::hypot(row.x - row.target_x, row.y - row.target_y));
-        }
-        const bool fine = e.r.outcome != sim::Outcome::collision && e.r.outcome != sim::Outcome::target_lost;
-        ok = ok && fine && best <= 1.25;
-        closest.push_back(best);
-        if (!fine) parts.push_back(fmt::format("{} {}: {}", f.name, run_name(k.noise, k.seed), sim::to_string(e.r.outcome)));
-        if (&f == &fields7.front() && !k.noise) {
-          std::vector<std::pair<std::string, const sim::EpisodeResult*>> rr{{"noise off", &e.r}};
-          rep.figures.push_back({"fig7_path", "Pursuit of the moving target (cf. Fig. 7; grey: the target every 0.5 s)",
-                                 "", "", path_figure(f, rr, true)});
-        }
+    for (const auto& k : kRunKeys) {
+      sim::Options o;
+      o.noise = k.noise;
+      o.seed = k.seed;
+      o.trace = true;
+      const auto r = sim.run(sim::start_state(*start), *cmds, o, goal);
+      ok = ok && r.outcome == sim::Outcome::reached && r.min_clearance_m > 0;
+      parts.push_back(fmt::format("{}: {} in {:.1f} s, {:.1f} m", run_name(k.noise, k.seed), sim::to_string(r.outcome),
+                                  r.sim_time_s, r.path_length_m));
+      if (!k.noise) {
+        std::vector<std::pair<std::string, const sim::EpisodeResult*>> rr{{"noise off", &r}};
+        rep.figures.push_back({std::string(rt.id).substr(0, 4) + "_path",
+                               fmt::format("Path of the robot to {} (cf. section {})", rt.goal, rt.fig), "", "",
+                               path_figure(snell, rr, false)});
       }
-      parts.push_back(fmt::format("{}: closest {} m", f.name, fmt_list(closest, "{:.2f}")));
     }
-    rep.claims.push_back({"fig7.intercept", "4.5, Fig. 7", "the moving target is correctly intercepted", "intercepted",
-                          join(parts) + runs_note, "within 1.25 m of the target while it still moves; no collision, not lost",
-                          "trails at 1.47-1.49 m from 6.6 s until the target stops", ok});
+    rep.claims.push_back({rt.id, rt.fig, rt.claim, "reached", join(parts),
+                          "the goal reached with these commands, no collision (noise off and seeds 1-3)", "reached", ok});
   }
+}
 
-  // ---------------------------------------------------------------- Figures 8 and 9 (section 5)
-  {
-    const Field snell = field_from_file(c, "environments/snell_third_floor.yaml");
-    struct Route {
-      const char* id;
-      const char* fig;
-      const char* claim;
-      const char* goal;
-      const char* commands;
-    };
-    const Route routes[] = {
-        {"fig8.route", "5, Fig. 8", "elevators to the Snell-Dana doorway in three approaches (vending machine sign, doorknob, door sign)",
-         "snell_dana_doorway", "approach:vending_machine_sign,approach:doorknob,approach:door_sign"},
-        {"fig9.route", "5, Fig. 9", "elevators to the office in four approaches (fire alarm, office door sign, fire alarm, poster)",
-         "office", "approach:fire_alarm_1,approach:office_door_sign,approach:fire_alarm_2,approach:office_poster"}};
-    for (const auto& rt : routes) {
-      const auto* goal = snell.world->env().find_goal(rt.goal);
-      const auto* start = snell.world->env().find_start("elevators");
-      if (!goal || !start) throw std::invalid_argument("snell_third_floor: no elevators start or goal");
-      auto robot = c.robot;
-      auto cat = c.catalog;
-      const sim::Simulator sim(*snell.world, robot, cat);
-      std::string err;
-      const auto cmds = sim::parse_commands(rt.commands, &err);
-      bool ok = true;
-      std::vector<std::string> parts;
-      for (const auto& k : keys) {
-        sim::Options o;
-        o.noise = k.noise;
-        o.seed = k.seed;
-        o.trace = true;
-        const auto r = sim.run(sim::start_state(*start), *cmds, o, goal);
-        ok = ok && r.outcome == sim::Outcome::reached && r.min_clearance_m > 0;
-        parts.push_back(fmt::format("{}: {} in {:.1f} s, {:.1f} m", run_name(k.noise, k.seed), sim::to_string(r.outcome),
-                                    r.sim_time_s, r.path_length_m));
-        if (!k.noise) {
-          std::vector<std::pair<std::string, const sim::EpisodeResult*>> rr{{"noise off", &r}};
-          rep.figures.push_back({std::string(rt.id).substr(0, 4) + "_path",
-                                 fmt::format("Path of the robot to {} (cf. section {})", rt.goal, rt.fig), "", "",
-                                 path_figure(snell, rr, false)});
-        }
-      }
-      rep.claims.push_back({rt.id, rt.fig, rt.claim, "reached", join(parts),
-                            "the goal reached with these commands, no collision (noise off and seeds 1-3)", "reached", ok});
-    }
+// The stability grid as a bar chart of reversals per rate triple.
+std::string stability_chart(const std::vector<GridRow>& grid) {
+  std::string svg;
+  const double W = 700, H = 320, L = 50, B = 90, T = 30;
+  const double bw = (W - L - 20) / grid.size();
+  int ymax = 1;
+  for (const auto& g : grid) ymax = std::max(ymax, g.head_reversals + g.heading_reversals);
+  svg = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" "
+                    "font-size=\"11\"><rect width=\"100%\" height=\"100%\" fill=\"white\"/>"
+                    "<text x=\"{}\" y=\"18\" font-size=\"13\">Reversals (head pan + heading) per rate triple "
+                    "cameras/head/base, Figure 6 run, noise off</text>\n",
+                    W, H, L);
+  for (size_t i = 0; i < grid.size(); ++i) {
+    const auto& g = grid[i];
+    const int n = g.head_reversals + g.heading_reversals;
+    const double h = (H - T - B) * n / ymax, x = L + i * bw;
+    const char* col = g.kind == std::string("ordered") ? "#2ca02c" : g.kind == std::string("equal") ? "#d62728" : "#ff7f0e";
+    svg += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\"/>"
+                       "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>"
+                       "<text transform=\"translate({:.1f} {}) rotate(-60)\" text-anchor=\"end\">{:g}/{:g}/{:g}</text>\n",
+                       x + 2, H - B - h, bw - 4, h, col, x + bw / 2, H - B - h - 3, n, x + bw / 2, H - B + 12,
+                       g.cameras, g.head, g.base);
   }
+  svg += fmt::format("<line x1=\"{}\" x2=\"{}\" y1=\"{}\" y2=\"{}\" stroke=\"#888\"/>"
+                     "<text x=\"{}\" y=\"{}\" fill=\"#2ca02c\">ordered</text><text x=\"{}\" y=\"{}\" fill=\"#d62728\">equal</text>"
+                     "<text x=\"{}\" y=\"{}\" fill=\"#ff7f0e\">breaks the order</text></svg>\n",
+                     L, W - 20, H - B, H - B, W - 230, T + 10, W - 160, T + 10, W - 110, T + 10);
+  return svg;
+}
 
-  // ---------------------------------------------------------------- stability (4.6)
-  if (opt.stability_grid) {
-    struct T {
-      double c, h, b;
-      const char* kind;
-    };
-    const T grid[] = {{50, 10, 5, "ordered"},     {50, 20, 10, "ordered"},     {40, 20, 5, "ordered"},
-                      {50, 40, 20, "ordered"},    {30, 20, 10, "ordered"},     {20, 10, 5, "ordered"},
-                      {50, 20, 5, "ordered"},     {40, 10, 5, "ordered"},      {10, 10, 10, "equal"},
-                      {20, 20, 20, "equal"},      {50, 50, 50, "equal"},       {5, 5, 5, "equal"},
-                      {10, 50, 5, "breaks order"}, {5, 10, 50, "breaks order"}, {10, 5, 50, "breaks order"},
-                      {5, 50, 10, "breaks order"}, {20, 50, 10, "breaks order"}, {50, 5, 10, "breaks order"}};
-    const auto& f = fields6.front();
-    int ordered_max = 0;
-    for (const auto& t : grid) {
-      const Overrides ov{{"robot.joints.camera_left.rate", t.c}, {"robot.joints.camera_right.rate", t.c},
-                         {"robot.joints.head_pan.rate", t.h}, {"robot.joints.base.rate", t.b}};
-      const auto e = run(c, f, "approach:target", ov, false, 1);
-      // Counted over the approach, up to the first frame within 0.1 m of the
-      // stop distance: after it an oscillating head never gives the
-      // converged range a stop needs, and swings on in place (outcome stuck).
-      std::vector<double> hp, hd;
-      for (const auto& row : e.r.trace) {
-        hp.push_back(rad2deg(row.head_pan)), hd.push_back(rad2deg(row.heading));
-        if (std::hypot(row.x - row.target_x, row.y - row.target_y) <= e.stop_distance + 0.1) break;
-      }
-      GridRow g{t.c, t.h, t.b, t.kind, f.name, std::string(sim::to_string(e.r.outcome)), reversals(hp, kBand),
-                reversals(hd, kBand), total_variation(hp), total_variation(hd), e.r.sim_time_s, e.r.path_length_m};
-      if (g.kind == std::string("ordered")) ordered_max = std::max(ordered_max, g.head_reversals + g.heading_reversals);
-      rep.grid.push_back(g);
+// Section 4.6: smooth only when cameras are faster than the head, faster than
+// the base: the grid, the rule derived from the paper's own triple, three
+// claims and the head-pan figure.
+void stability(const Ctx& c, const Field& f, Report& rep) {
+  struct T {
+    double c, h, b;
+    const char* kind;
+  };
+  const T grid[] = {{50, 10, 5, "ordered"},     {50, 20, 10, "ordered"},     {40, 20, 5, "ordered"},
+                    {50, 40, 20, "ordered"},    {30, 20, 10, "ordered"},     {20, 10, 5, "ordered"},
+                    {50, 20, 5, "ordered"},     {40, 10, 5, "ordered"},      {10, 10, 10, "equal"},
+                    {20, 20, 20, "equal"},      {50, 50, 50, "equal"},       {5, 5, 5, "equal"},
+                    {10, 50, 5, "breaks order"}, {5, 10, 50, "breaks order"}, {10, 5, 50, "breaks order"},
+                    {5, 50, 10, "breaks order"}, {20, 50, 10, "breaks order"}, {50, 5, 10, "breaks order"}};
+  int ordered_max = 0;
+  for (const auto& t : grid) {
+    const Overrides ov{{"robot.joints.camera_left.rate", t.c}, {"robot.joints.camera_right.rate", t.c},
+                       {"robot.joints.head_pan.rate", t.h}, {"robot.joints.base.rate", t.b}};
+    const auto e = run(c, f, "approach:target", ov, false, 1);
+    // Counted over the approach, up to the first frame within 0.1 m of the
+    // stop distance: after it an oscillating head never gives the
+    // converged range a stop needs, and swings on in place (outcome stuck).
+    std::vector<double> hp, hd;
+    for (const auto& row : e.r.trace) {
+      hp.push_back(rad2deg(row.head_pan)), hd.push_back(rad2deg(row.heading));
+      if (std::hypot(row.x - row.target_x, row.y - row.target_y) <= e.stop_distance + 0.1) break;
     }
-    // Against the paper's own triple (50/10/5), whose total variation (head +
-    // heading) is the turn the task needs. Smooth (ordered): at most 10
-    // reversals (head + heading) and a total variation within 15% of it.
-    // Oscillating: twice the worst ordered reversals, or 30% more variation.
-    double tv_paper = 0;
-    int rev_max = 0;
-    for (const auto& g : rep.grid) {
-      if (g.cameras == 50 && g.head == 10 && g.base == 5) tv_paper = g.head_tv_deg + g.heading_tv_deg;
-      if (g.kind == std::string("ordered")) rev_max = std::max(rev_max, g.head_reversals + g.heading_reversals);
-    }
-    (void)ordered_max;
-    const int smooth_rev = 10;
-    const double smooth_tv = 1.15 * tv_paper, osc_tv = 1.3 * tv_paper;
-    const int osc_rev = 2 * rev_max;
-    std::vector<std::string> ord, eq, brk;
-    bool ord_ok = true, eq_ok = true;
-    int brk_n = 0, brk_osc = 0;
-    for (const auto& g : rep.grid) {
-      const int n = g.head_reversals + g.heading_reversals;
-      const double tv = g.head_tv_deg + g.heading_tv_deg;
-      const auto s = fmt::format("{:g}/{:g}/{:g}: {} rev, TV {:.0f}", g.cameras, g.head, g.base, n, tv);
-      const bool osc = n >= osc_rev || tv >= osc_tv;
-      if (g.kind == std::string("ordered")) ord.push_back(s), ord_ok = ord_ok && n <= smooth_rev && tv <= smooth_tv;
-      else if (g.kind == std::string("equal")) eq.push_back(s), eq_ok = eq_ok && osc;
-      else brk.push_back(s), ++brk_n, brk_osc += osc;
-    }
-    rep.claims.push_back({"stability.ordered", "4.6", "smooth only if cameras faster than head faster than base",
-                          "smooth", "reversals (head + heading) and TV (deg): " + join(ord),
-                          fmt::format("every ordered triple: at most {} reversals, TV at most {:.0f} (1.15 x that of 50/10/5)", smooth_rev, smooth_tv),
-                          "50/20/10: 15 head reversals", ord_ok});
-    const std::string osc_rule = fmt::format("at least {} reversals (2 x the worst ordered) or TV at least {:.0f} (1.3 x that of 50/10/5)", osc_rev, osc_tv);
-    rep.claims.push_back({"stability.equal", "4.6", "all joints oscillate when the response times are the same",
-                          "oscillate", join(eq), "every equal triple: " + osc_rule,
-                          "10/10/10: 13 head reversals, only 1.4 deg", eq_ok});
-    rep.claims.push_back({"stability.breaks_order", "4.6", "not smooth when the order is broken", "oscillate",
-                          fmt::format("{} ({} of {} oscillate)", join(brk), brk_osc, brk_n),
-                          "every triple that breaks the order: " + osc_rule,
-                          "10/50/5 smooth (1 reversal)", brk_osc == brk_n});
-    // Chart: reversals per triple.
-    std::string svg;
-    {
-      const double W = 700, H = 320, L = 50, B = 90, T = 30;
-      const double bw = (W - L - 20) / rep.grid.size();
-      int ymax = 1;
-      for (const auto& g : rep.grid) ymax = std::max(ymax, g.head_reversals + g.heading_reversals);
-      svg = fmt::format("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" font-family=\"sans-serif\" "
-                        "font-size=\"11\"><rect width=\"100%\" height=\"100%\" fill=\"white\"/>"
-                        "<text x=\"{}\" y=\"18\" font-size=\"13\">Reversals (head pan + heading) per rate triple "
-                        "cameras/head/base, Figure 6 run, noise off</text>\n",
-                        W, H, L);
-      for (size_t i = 0; i < rep.grid.size(); ++i) {
-        const auto& g = rep.grid[i];
-        const int n = g.head_reversals + g.heading_reversals;
-        const double h = (H - T - B) * n / ymax, x = L + i * bw;
-        const char* col = g.kind == std::string("ordered") ? "#2ca02c" : g.kind == std::string("equal") ? "#d62728" : "#ff7f0e";
-        svg += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\"/>"
-                           "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>"
-                           "<text transform=\"translate({:.1f} {}) rotate(-60)\" text-anchor=\"end\">{:g}/{:g}/{:g}</text>\n",
-                           x + 2, H - B - h, bw - 4, h, col, x + bw / 2, H - B - h - 3, n, x + bw / 2, H - B + 12,
-                           g.cameras, g.head, g.base);
-      }
-      svg += fmt::format("<line x1=\"{}\" x2=\"{}\" y1=\"{}\" y2=\"{}\" stroke=\"#888\"/>"
-                         "<text x=\"{}\" y=\"{}\" fill=\"#2ca02c\">ordered</text><text x=\"{}\" y=\"{}\" fill=\"#d62728\">equal</text>"
-                         "<text x=\"{}\" y=\"{}\" fill=\"#ff7f0e\">breaks the order</text></svg>\n",
-                         L, W - 20, H - B, H - B, W - 230, T + 10, W - 160, T + 10, W - 110, T + 10);
-    }
-    rep.figures.push_back({"stability_grid", "Stability grid (section 4.6)", "", "", svg});
-    // Figure: heading over time for three triples.
-    std::vector<Series> ss;
-    for (const auto& t : {T{50, 10, 5, ""}, T{20, 20, 20, ""}, T{10, 50, 5, ""}}) {
-      const Overrides ov{{"robot.joints.camera_left.rate", t.c}, {"robot.joints.camera_right.rate", t.c},
-                         {"robot.joints.head_pan.rate", t.h}, {"robot.joints.base.rate", t.b}};
-      const auto e = run(c, f, "approach:target", ov, false, 1);
-      ss.push_back(trace_series(fmt::format("{:g}/{:g}/{:g}", t.c, t.h, t.b), e.r, &sim::TraceRow::head_pan));
-    }
-    rep.figures.push_back({"stability_head", "Head pan for three rate triples", "", "",
-                           line_chart("Head pan: ordered 50/10/5 vs equal 20/20/20 vs 10/50/5", "time (s)", "head pan (deg)", ss)});
+    GridRow g{t.c, t.h, t.b, t.kind, f.name, std::string(sim::to_string(e.r.outcome)), reversals(hp, kBand),
+              reversals(hd, kBand), total_variation(hp), total_variation(hd), e.r.sim_time_s, e.r.path_length_m};
+    if (g.kind == std::string("ordered")) ordered_max = std::max(ordered_max, g.head_reversals + g.heading_reversals);
+    rep.grid.push_back(g);
   }
+  // Against the paper's own triple (50/10/5), whose total variation (head +
+  // heading) is the turn the task needs. Smooth (ordered): at most 10
+  // reversals (head + heading) and a total variation within 15% of it.
+  // Oscillating: twice the worst ordered reversals, or 30% more variation.
+  double tv_paper = 0;
+  int rev_max = 0;
+  for (const auto& g : rep.grid) {
+    if (g.cameras == 50 && g.head == 10 && g.base == 5) tv_paper = g.head_tv_deg + g.heading_tv_deg;
+    if (g.kind == std::string("ordered")) rev_max = std::max(rev_max, g.head_reversals + g.heading_reversals);
+  }
+  (void)ordered_max;
+  const int smooth_rev = 10;
+  const double smooth_tv = 1.15 * tv_paper, osc_tv = 1.3 * tv_paper;
+  const int osc_rev = 2 * rev_max;
+  std::vector<std::string> ord, eq, brk;
+  bool ord_ok = true, eq_ok = true;
+  int brk_n = 0, brk_osc = 0;
+  for (const auto& g : rep.grid) {
+    const int n = g.head_reversals + g.heading_reversals;
+    const double tv = g.head_tv_deg + g.heading_tv_deg;
+    const auto s = fmt::format("{:g}/{:g}/{:g}: {} rev, TV {:.0f}", g.cameras, g.head, g.base, n, tv);
+    const bool osc = n >= osc_rev || tv >= osc_tv;
+    if (g.kind == std::string("ordered")) ord.push_back(s), ord_ok = ord_ok && n <= smooth_rev && tv <= smooth_tv;
+    else if (g.kind == std::string("equal")) eq.push_back(s), eq_ok = eq_ok && osc;
+    else brk.push_back(s), ++brk_n, brk_osc += osc;
+  }
+  rep.claims.push_back({"stability.ordered", "4.6", "smooth only if cameras faster than head faster than base",
+                        "smooth", "reversals (head + heading) and TV (deg): " + join(ord),
+                        fmt::format("every ordered triple: at most {} reversals, TV at most {:.0f} (1.15 x that of 50/10/5)", smooth_rev, smooth_tv),
+                        "50/20/10: 15 head reversals", ord_ok});
+  const std::string osc_rule = fmt::format("at least {} reversals (2 x the worst ordered) or TV at least {:.0f} (1.3 x that of 50/10/5)", osc_rev, osc_tv);
+  rep.claims.push_back({"stability.equal", "4.6", "all joints oscillate when the response times are the same",
+                        "oscillate", join(eq), "every equal triple: " + osc_rule,
+                        "10/10/10: 13 head reversals, only 1.4 deg", eq_ok});
+  rep.claims.push_back({"stability.breaks_order", "4.6", "not smooth when the order is broken", "oscillate",
+                        fmt::format("{} ({} of {} oscillate)", join(brk), brk_osc, brk_n),
+                        "every triple that breaks the order: " + osc_rule,
+                        "10/50/5 smooth (1 reversal)", brk_osc == brk_n});
+  const std::string svg = stability_chart(rep.grid);
+  rep.figures.push_back({"stability_grid", "Stability grid (section 4.6)", "", "", svg});
+  // Figure: heading over time for three triples.
+  std::vector<Series> ss;
+  for (const auto& t : {T{50, 10, 5, ""}, T{20, 20, 20, ""}, T{10, 50, 5, ""}}) {
+    const Overrides ov{{"robot.joints.camera_left.rate", t.c}, {"robot.joints.camera_right.rate", t.c},
+                       {"robot.joints.head_pan.rate", t.h}, {"robot.joints.base.rate", t.b}};
+    const auto e = run(c, f, "approach:target", ov, false, 1);
+    ss.push_back(trace_series(fmt::format("{:g}/{:g}/{:g}", t.c, t.h, t.b), e.r, &sim::TraceRow::head_pan));
+  }
+  rep.figures.push_back({"stability_head", "Head pan for three rate triples", "", "",
+                         line_chart("Head pan: ordered 50/10/5 vs equal 20/20/20 vs 10/50/5", "time (s)", "head pan (deg)", ss)});
+}
 
-  // ---------------------------------------------------------------- readings and additions
-  if (opt.variants) {
-    const Field moving = field_from_file(c, "environments/crisman1993_moving_target.yaml");
-    // The bundled Figure 6 field's crates, occluding; and the field as it was before (0.17 m, occluding).
-    const Field occluding = field_from_text(
-        "open_field_occluding", figure6_field_yaml("open_field_occluding", {{4.5, 0.6, 1}, {8.0, 1.05, -1}}, true));
-    const Field old_field = field_from_text("open_field_before", R"(name: open_field_before
+// Our readings of the paper's gaps and our additions, each set the other way
+// on its own. Long (about 80 lines): mostly the table of variants, one row each.
+void readings(const Ctx& c, const Field& field6, Report& rep) {
+  const Field moving = field_from_file(c, "environments/crisman1993_moving_target.yaml");
+  // The bundled Figure 6 field's crates, occluding; and the field as it was before (0.17 m, occluding).
+  const Field occluding = field_from_text(
+      "open_field_occluding", figure6_field_yaml("open_field_occluding", {{4.5, 0.6, 1}, {8.0, 1.05, -1}}, true));
+  const Field old_field = field_from_text("open_field_before", R"(name: open_field_before
 boundary: [[-8, -10], [22, -10], [22, 14], [-8, 14]]
 obstacles:
-  - {id: obstacle_1, polygon: [[3.3, 0.9], [4.7, 0.9], [4.7, 2.1], [3.3, 2.1]]}
-  - {id: obstacle_2, polygon: [[6.2, 5.53], [7.6, 5.53], [7.6, 6.9], [6.2, 6.9]]}
+- {id: obstacle_1, polygon: [[3.3, 0.9], [4.7, 0.9], [4.7, 2.1], [3.3, 2.1]]}
+- {id: obstacle_2, polygon: [[6.2, 5.53], [7.6, 5.53], [7.6, 6.9], [6.2, 6.9]]}
 landmarks: [{id: target, at: [10, 7]}]
 starts: [{id: origin, at: [0, 0], heading: 0}]
 goals: []
 )");
-    struct V {
-      std::string name, what;
-      Overrides ov;
-      bool damped = false;
-      const Field* field6 = nullptr;
-    };
-    const Overrides earlier{{"robot.tracker.servo_coupling", 0},      {"robot.tracker.range_frames", 1},
-                            {"robot.tracker.converged_deg", 90},      {"robot.max_accel", 2},
-                            {"robot.mediator.target_gain", 2},        {"robot.mediator.lookahead_s", 1},
-                            {"robot.mediator.side_distance_m", 0.45}, {"robot.mediator.corridor", 0},
-                            {"robot.mediator.vergence_fraction", 0},  {"robot.mediator.turn_slowdown_goal", 0}};
-    const std::vector<V> vs = {
-        {"the bundled profile", "as published", {}},
-        {"joint_model first_order -> critically_damped", "paper: \"second-order, critically damped\" (its formula is first order)", {}, true},
-        {"rates read as time constants tau: 1/50, 1/10, 1/5", "paper: exp(-t/tau) with tau = 50, 10, 5",
-         {{"robot.joints.camera_left.rate", 0.02}, {"robot.joints.camera_right.rate", 0.02},
-          {"robot.joints.head_pan.rate", 0.1}, {"robot.joints.base.rate", 0.2}}},
-        {"tracker.servo_coupling 1 -> 0", "ours: servos at the sub-step rate (0: desired angles held per period)",
-         {{"robot.tracker.servo_coupling", 0}}},
-        {"tracker.range_frames 3 -> 1, converged_deg 1 -> 90", "ours: stop only on a confirmed range (issue 13)",
-         {{"robot.tracker.range_frames", 1}, {"robot.tracker.converged_deg", 90}}},
-        {"max_accel 6 -> 2 m/s^2", "ours: the paper limits acceleration, value not given", {{"robot.max_accel", 2}}},
-        {"mediator.target_gain 6 -> 2 1/s", "ours: slows into the stop distance", {{"robot.mediator.target_gain", 2}}},
-        {"mediator.brake_fraction 0.75 -> 0.25", "ours: braking law v <= sqrt(2 f a s)", {{"robot.mediator.brake_fraction", 0.25}}},
-        {"mediator.turn_slowdown 1 -> 0", "ours: speed x cos(steering angle)", {{"robot.mediator.turn_slowdown", 0}}},
-        {"mediator.turn_slowdown_goal 1 -> 0", "ours: slow down by the goal's bearing too", {{"robot.mediator.turn_slowdown_goal", 0}}},
-        {"mediator.corridor 1 -> 0", "ours: only echoes that can lie in the corridor block", {{"robot.mediator.corridor", 0}}},
-        {"mediator.lookahead_s 0.5 -> 1", "ours: blocking distance grows with speed", {{"robot.mediator.lookahead_s", 1}}},
-        {"mediator.side_distance_m 0.3 -> 0.45", "ours: room for the body", {{"robot.mediator.side_distance_m", 0.45}}},
-        {"mediator.vergence_fraction 0.3 -> 0", "ours: close no faster than the cameras verge",
-         {{"robot.mediator.vergence_fraction", 0}}},
-        {"tracking_range 15 -> 12 m", "ours: the target starts 12.2 m away", {{"robot.tracking_range", 12}}},
-        {"crates occlude (occludes: true)", "ours: obstacles block sight unless low", {}, false, &occluding},
-        {"the model before issue 14", "every value this issue changed set back, on the bundled field", earlier},
-        {"the model and the field before", "before issue 14: obstacles 0.17 m from the line, occluding", earlier, false,
-         &old_field},
-    };
-    const double d60 = c.robot.stereo_baseline / 2 / std::tan(deg2rad(60));
-    for (const auto& v : vs) {
-      Variant out;
-      out.name = v.name;
-      out.what = v.what;
-      const auto e6 = run(c, v.field6 ? *v.field6 : fields6.front(), "approach:target", v.ov, false, 1, false, v.damped);
-      const auto m6 = measure6(e6);
-      out.outcome6 = m6.outcome;
-      out.time6 = m6.time;
-      out.mean_sum6 = m6.mean_sum;
-      out.head_late6 = m6.head_late;
-      Overrides to_target = v.ov;
-      to_target.emplace_back("primitives.approach.stop_distance_m", 0.05);
-      const auto e4 = run(c, fields6.front(), "approach:target", to_target, false, 1, false, v.damped);
-      for (const auto& row : e4.r.trace)
-        if (std::hypot(row.x - row.target_x, row.y - row.target_y) <= d60) {
-          out.verged = 0.5 * (std::abs(rad2deg(row.cam_left)) + std::abs(rad2deg(row.cam_right)));
-          break;
-        }
-      const auto e7 = run(c, moving, "approach:target", v.ov, false, 1, false, v.damped);
-      const auto* target = moving.world->env().find_landmark("target");
-      out.closest7 = 1e9;
-      for (const auto& row : e7.r.trace) {
-        if ((world::landmark_position(*target, row.t) - world::landmark_position(*target, row.t + 0.1)).norm() < 1e-6) continue;
-        out.closest7 = std::min(out.closest7, std::hypot(row.x - row.target_x, row.y - row.target_y));
+  struct V {
+    std::string name, what;
+    Overrides ov;
+    bool damped = false;
+    const Field* field6 = nullptr;
+  };
+  const Overrides earlier{{"robot.tracker.servo_coupling", 0},      {"robot.tracker.range_frames", 1},
+                          {"robot.tracker.converged_deg", 90},      {"robot.max_accel", 2},
+                          {"robot.mediator.target_gain", 2},        {"robot.mediator.lookahead_s", 1},
+                          {"robot.mediator.side_distance_m", 0.45}, {"robot.mediator.corridor", 0},
+                          {"robot.mediator.vergence_fraction", 0},  {"robot.mediator.turn_slowdown_goal", 0}};
+  const std::vector<V> vs = {
+      {"the bundled profile", "as published", {}},
+      {"joint_model first_order -> critically_damped", "paper: \"second-order, critically damped\" (its formula is first order)", {}, true},
+      {"rates read as time constants tau: 1/50, 1/10, 1/5", "paper: exp(-t/tau) with tau = 50, 10, 5",
+       {{"robot.joints.camera_left.rate", 0.02}, {"robot.joints.camera_right.rate", 0.02},
+        {"robot.joints.head_pan.rate", 0.1}, {"robot.joints.base.rate", 0.2}}},
+      {"tracker.servo_coupling 1 -> 0", "ours: servos at the sub-step rate (0: desired angles held per period)",
+       {{"robot.tracker.servo_coupling", 0}}},
+      {"tracker.range_frames 3 -> 1, converged_deg 1 -> 90", "ours: stop only on a confirmed range (issue 13)",
+       {{"robot.tracker.range_frames", 1}, {"robot.tracker.converged_deg", 90}}},
+      {"max_accel 6 -> 2 m/s^2", "ours: the paper limits acceleration, value not given", {{"robot.max_accel", 2}}},
+      {"mediator.target_gain 6 -> 2 1/s", "ours: slows into the stop distance", {{"robot.mediator.target_gain", 2}}},
+      {"mediator.brake_fraction 0.75 -> 0.25", "ours: braking law v <= sqrt(2 f a s)", {{"robot.mediator.brake_fraction", 0.25}}},
+      {"mediator.turn_slowdown 1 -> 0", "ours: speed x cos(steering angle)", {{"robot.mediator.turn_slowdown", 0}}},
+      {"mediator.turn_slowdown_goal 1 -> 0", "ours: slow down by the goal's bearing too", {{"robot.mediator.turn_slowdown_goal", 0}}},
+      {"mediator.corridor 1 -> 0", "ours: only echoes that can lie in the corridor block", {{"robot.mediator.corridor", 0}}},
+      {"mediator.lookahead_s 0.5 -> 1", "ours: blocking distance grows with speed", {{"robot.mediator.lookahead_s", 1}}},
+      {"mediator.side_distance_m 0.3 -> 0.45", "ours: room for the body", {{"robot.mediator.side_distance_m", 0.45}}},
+      {"mediator.vergence_fraction 0.3 -> 0", "ours: close no faster than the cameras verge",
+       {{"robot.mediator.vergence_fraction", 0}}},
+      {"tracking_range 15 -> 12 m", "ours: the target starts 12.2 m away", {{"robot.tracking_range", 12}}},
+      {"crates occlude (occludes: true)", "ours: obstacles block sight unless low", {}, false, &occluding},
+      {"the model before issue 14", "every value this issue changed set back, on the bundled field", earlier},
+      {"the model and the field before", "before issue 14: obstacles 0.17 m from the line, occluding", earlier, false,
+       &old_field},
+  };
+  const double d60 = c.robot.stereo_baseline / 2 / std::tan(deg2rad(60));
+  for (const auto& v : vs) {
+    Variant out;
+    out.name = v.name;
+    out.what = v.what;
+    const auto e6 = run(c, v.field6 ? *v.field6 : field6, "approach:target", v.ov, false, 1, false, v.damped);
+    const auto m6 = measure6(e6);
+    out.outcome6 = m6.outcome;
+    out.time6 = m6.time;
+    out.mean_sum6 = m6.mean_sum;
+    out.head_late6 = m6.head_late;
+    Overrides to_target = v.ov;
+    to_target.emplace_back("primitives.approach.stop_distance_m", 0.05);
+    const auto e4 = run(c, field6, "approach:target", to_target, false, 1, false, v.damped);
+    for (const auto& row : e4.r.trace)
+      if (std::hypot(row.x - row.target_x, row.y - row.target_y) <= d60) {
+        out.verged = 0.5 * (std::abs(rad2deg(row.cam_left)) + std::abs(rad2deg(row.cam_right)));
+        break;
       }
-      out.outcome7 = std::string(sim::to_string(e7.r.outcome));
-      rep.variants.push_back(std::move(out));
+    const auto e7 = run(c, moving, "approach:target", v.ov, false, 1, false, v.damped);
+    const auto* target = moving.world->env().find_landmark("target");
+    out.closest7 = 1e9;
+    for (const auto& row : e7.r.trace) {
+      if ((world::landmark_position(*target, row.t) - world::landmark_position(*target, row.t + 0.1)).norm() < 1e-6) continue;
+      out.closest7 = std::min(out.closest7, std::hypot(row.x - row.target_x, row.y - row.target_y));
     }
+    out.outcome7 = std::string(sim::to_string(e7.r.outcome));
+    rep.variants.push_back(std::move(out));
   }
+}
+
+}  // namespace
+
+Options default_options(const std::string& source_dir) {
+  Options o;
+  o.source_dir = source_dir;
+  o.figure6_fields = {{"fig6_crates_a", figure6_field_yaml("fig6_crates_a", {{3.8, 0.75, 1}, {7.5, 1.1, -1}})},
+                      {"fig6_crates_b", figure6_field_yaml("fig6_crates_b", {{5.5, 0.8, 1}, {8.5, 0.6, 1}})}};
+  o.figure7_fields = {
+      {"fig7_polyline", moving_field_yaml("fig7_polyline", 10, 7, "{type: polyline, path: [[12, 2], [9, -3]], speed: 1.0}")},
+      {"fig7_spiral_ccw",
+       moving_field_yaml("fig7_spiral_ccw", 9, 6, "{type: spiral, center: [9, 1], end: [4, -1], duration_s: 15, direction: ccw}")}};
+  return o;
+}
+
+Report reproduce(const Options& opt) {
+  Ctx c{opt, load::load_robot(opt.source_dir + "/" + opt.robot),
+        load::load_primitive_catalog(opt.source_dir + "/catalog/primitives.yaml")};
+  Report rep;
+  std::vector<Field> fields6;
+  fields6.push_back(field_from_file(c, "environments/crisman1993_open_field.yaml"));
+  for (const auto& [name, text] : opt.figure6_fields) fields6.push_back(field_from_text(name, text));
+  const Episode fig6_nominal = claims_4_to_6(c, fields6, rep);
+  vergence_claim(c, fields6.front(), rep);
+  figures_4_to_6(c, fields6, fig6_nominal, rep);
+  figure_7(c, rep);
+  figures_8_9(c, rep);
+  if (opt.stability_grid) stability(c, fields6.front(), rep);
+  if (opt.variants) readings(c, fields6.front(), rep);
   return rep;
 }
 
