@@ -115,6 +115,28 @@ class Tracer {
   int W_, H_;
 };
 
+// Depth-first flood fill of a W x H grid from the cells on `stack`: visit(i)
+// for each cell taken off it, and enter(i, j) for each 4-neighbour (or
+// 8-neighbour) j of i on the grid, which says whether j joins (marking it, so
+// that it joins once). Every region below is one of these, with its own rule.
+template <class Visit, class Enter>
+void flood(int W, int H, bool eight, std::vector<Idx>& stack, Visit&& visit, Enter&& enter) {
+  while (!stack.empty()) {
+    const Idx i = stack.back();
+    stack.pop_back();
+    visit(i);
+    const int c = static_cast<int>(i % W), r = static_cast<int>(i / W);
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if ((dr == 0 && dc == 0) || (!eight && dr != 0 && dc != 0)) continue;
+        const int cc = c + dc, rr = r + dr;
+        if (cc < 0 || rr < 0 || cc >= W || rr >= H) continue;
+        const Idx j = static_cast<Idx>(rr) * W + cc;
+        if (enter(i, j)) stack.push_back(j);
+      }
+  }
+}
+
 // Labels 4-connected pieces of the cells with cls[idx] > 0: neighbours of the same class,
 // except across a cut column (cut[c] for the boundary between columns c - 1 and c).
 int label_pieces(int W, int H, const std::vector<int>& cls, const std::vector<std::vector<char>>& cuts,
@@ -126,20 +148,14 @@ int label_pieces(int W, int H, const std::vector<int>& cls, const std::vector<st
     if (cls[s] <= 0 || piece[s] >= 0) continue;
     piece[s] = n;
     stack.push_back(s);
-    while (!stack.empty()) {
-      const Idx i = stack.back();
-      stack.pop_back();
-      const int c = static_cast<int>(i % W), r = static_cast<int>(i / W), k = cls[i];
-      const auto& cut = cuts[static_cast<size_t>(k)];
-      auto visit = [&](int cc, int rr) {
-        const Idx j = static_cast<Idx>(rr) * W + cc;
-        if (cls[j] == k && piece[j] < 0) piece[j] = n, stack.push_back(j);
-      };
-      if (c > 0 && !cut[static_cast<size_t>(c)]) visit(c - 1, r);
-      if (c + 1 < W && !cut[static_cast<size_t>(c + 1)]) visit(c + 1, r);
-      if (r > 0) visit(c, r - 1);
-      if (r + 1 < H) visit(c, r + 1);
-    }
+    flood(W, H, false, stack, [](Idx) {}, [&](Idx i, Idx j) {
+      const int k = cls[i];
+      // A step between columns c - 1 and c crosses the cut at c.
+      if (i / W == j / W && cuts[static_cast<size_t>(k)][std::max(i % W, j % W)]) return false;
+      if (cls[j] != k || piece[j] >= 0) return false;
+      piece[j] = n;
+      return true;
+    });
     ++n;
   }
   return n;
@@ -161,15 +177,7 @@ Polygons polygonize(const Grid& g) {
     for (int c = 0; c < W; ++c)
       if ((r == 0 || c == 0 || r == H - 1 || c == W - 1) && g.at(c, r) && !outer[idx(c, r)])
         outer[idx(c, r)] = 1, stack.push_back(idx(c, r));
-  while (!stack.empty()) {
-    const Idx i = stack.back();
-    stack.pop_back();
-    const int c = static_cast<int>(i % W), r = static_cast<int>(i / W);
-    const int nb[4][2] = {{c - 1, r}, {c + 1, r}, {c, r - 1}, {c, r + 1}};
-    for (const auto& q : nb)
-      if (q[0] >= 0 && q[1] >= 0 && q[0] < W && q[1] < H && g.at(q[0], q[1]) && !outer[idx(q[0], q[1])])
-        outer[idx(q[0], q[1])] = 1, stack.push_back(idx(q[0], q[1]));
-  }
+  flood(W, H, false, stack, [](Idx) {}, [&](Idx, Idx j) { return g.blocked[j] && !outer[j] && (outer[j] = 1); });
 
   // Free regions (8-connected, the dual of 4-connected walls) that neither reach the map's
   // edge nor touch those edge walls are enclosed by an obstacle: pockets, made solid.
@@ -184,21 +192,18 @@ Polygons polygonize(const Grid& g) {
     bool kept = false;
     comp[s] = 1;
     stack.push_back(s);
-    while (!stack.empty()) {
-      const Idx i = stack.back();
-      stack.pop_back();
-      members.push_back(i);
-      const int c = static_cast<int>(i % W), r = static_cast<int>(i / W);
-      if (r == 0 || c == 0 || r == H - 1 || c == W - 1) kept = true;
-      for (int dr = -1; dr <= 1; ++dr)
-        for (int dc = -1; dc <= 1; ++dc) {
-          const int cc = c + dc, rr = r + dr;
-          if (cc < 0 || rr < 0 || cc >= W || rr >= H) continue;
-          const Idx j = idx(cc, rr);
+    flood(
+        W, H, true, stack,
+        [&](Idx i) {
+          members.push_back(i);
+          const int c = static_cast<int>(i % W), r = static_cast<int>(i / W);
+          if (r == 0 || c == 0 || r == H - 1 || c == W - 1) kept = true;
+        },
+        [&](Idx, Idx j) {
           if (outer[j]) kept = true;
-          else if (!g.blocked[j] && comp[j] < 0) comp[j] = 1, stack.push_back(j);
-        }
-    }
+          else if (!g.blocked[j] && comp[j] < 0) return comp[j] = 1, true;
+          return false;
+        });
     if (kept) out.free_cells += static_cast<long>(members.size());
     else {
       out.pockets_filled += static_cast<long>(members.size());
@@ -229,16 +234,8 @@ Polygons polygonize(const Grid& g) {
     long reached = 0;
     seen[s] = 1;
     stack.push_back(s);
-    while (!stack.empty()) {
-      const Idx i = stack.back();
-      stack.pop_back();
-      ++reached;
-      const int c = static_cast<int>(i % W), r = static_cast<int>(i / W);
-      const int nb[4][2] = {{c - 1, r}, {c + 1, r}, {c, r - 1}, {c, r + 1}};
-      for (const auto& q : nb)
-        if (q[0] >= 0 && q[1] >= 0 && q[0] < W && q[1] < H && rest[idx(q[0], q[1])] == 0 && !seen[idx(q[0], q[1])])
-          seen[idx(q[0], q[1])] = 1, stack.push_back(idx(q[0], q[1]));
-    }
+    flood(W, H, false, stack, [&](Idx) { ++reached; },
+          [&](Idx, Idx j) { return rest[j] == 0 && !seen[j] && (seen[j] = 1); });
     one_region = reached == rest_cells;
     for (int j = 1; j < H && one_region; ++j)
       for (int i = 1; i < W && one_region; ++i)
@@ -261,20 +258,14 @@ Polygons polygonize(const Grid& g) {
       int minc = W;
       hole[s] = 1;
       stack.push_back(s);
-      while (!stack.empty()) {
-        const Idx i = stack.back();
-        stack.pop_back();
-        const int c = static_cast<int>(i % W), r = static_cast<int>(i / W);
-        minc = std::min(minc, c);
-        if (r == 0 || c == 0 || r == H - 1 || c == W - 1) touches_edge = true;
-        for (int dr = -1; dr <= 1; ++dr)
-          for (int dc = -1; dc <= 1; ++dc) {
-            const int cc = c + dc, rr = r + dr;
-            if (cc < 0 || rr < 0 || cc >= W || rr >= H) continue;
-            const Idx j = idx(cc, rr);
-            if (!outer[j] && hole[j] < 0) hole[j] = 1, stack.push_back(j);
-          }
-      }
+      flood(
+          W, H, true, stack,
+          [&](Idx i) {
+            const int c = static_cast<int>(i % W), r = static_cast<int>(i / W);
+            minc = std::min(minc, c);
+            if (r == 0 || c == 0 || r == H - 1 || c == W - 1) touches_edge = true;
+          },
+          [&](Idx, Idx j) { return !outer[j] && hole[j] < 0 && (hole[j] = 1); });
       if (!touches_edge && minc > 0) cuts[1][static_cast<size_t>(minc)] = 1;
     }
   }
@@ -299,18 +290,8 @@ long remove_specks(Grid& g, double min_area_m2) {
     members.clear();
     seen[s] = 1;
     stack.push_back(s);
-    while (!stack.empty()) {
-      const Idx i = stack.back();
-      stack.pop_back();
-      members.push_back(i);
-      const int c = static_cast<int>(i % W), r = static_cast<int>(i / W);
-      const int nb[4][2] = {{c - 1, r}, {c + 1, r}, {c, r - 1}, {c, r + 1}};
-      for (const auto& q : nb) {
-        if (q[0] < 0 || q[1] < 0 || q[0] >= W || q[1] >= H) continue;
-        const Idx j = static_cast<Idx>(q[1]) * W + q[0];
-        if (g.blocked[j] && !seen[j]) seen[j] = 1, stack.push_back(j);
-      }
-    }
+    flood(W, H, false, stack, [&](Idx i) { members.push_back(i); },
+          [&](Idx, Idx j) { return g.blocked[j] && !seen[j] && (seen[j] = 1); });
     if (static_cast<double>(members.size()) * cell_area < min_area_m2) {
       for (Idx i : members) g.blocked[i] = 0;
       changed += static_cast<long>(members.size());
