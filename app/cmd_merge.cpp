@@ -27,6 +27,9 @@ void add_merge(CLI::App& app, int& exit_code) {
   cmd->add_option("inputs", a->inputs, "Input databases")->required();
   cmd->callback([a, &exit_code] {
     const store::WriterLock lock(a->out);  // no run or merge writes OUT meanwhile
+    if (!lock.removed_leftovers().empty())
+      std::fprintf(stderr, "deixis merge: %s: removed %zu temporary file(s) a killed run or merge left beside it\n",
+                   a->out.c_str(), lock.removed_leftovers().size());
     const auto s = store::merge_databases(a->out, a->inputs);
     std::printf("%s\n", fmt::format("{}: merged {} input(s): {} task(s) added ({} episodes), {} already present with "
                                     "equal results{}",

@@ -17,6 +17,7 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
+#include "common/leftovers.hpp"
 #include "report/csv_report.hpp"
 #include "report/html_report.hpp"
 #include "store/result_store.hpp"
@@ -30,21 +31,7 @@ namespace fs = std::filesystem;
 // Staging and set-aside folders of earlier reports of DIR whose process is
 // gone (killed mid-write): the next report removes them.
 void remove_stale(const fs::path& parent, const std::string& name) {
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(parent, ec)) {
-    const std::string f = e.path().filename().string();
-    for (const char* kind : {".staging.", ".old."}) {
-      const std::string prefix = "." + name + kind;
-      if (f.rfind(prefix, 0) != 0) continue;
-      const std::string pid = f.substr(prefix.size());
-      if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
-      const long p = std::stol(pid);
-      if (p == ::getpid() || (::kill(static_cast<pid_t>(p), 0) != 0 && errno == ESRCH)) {
-        std::error_code e2;
-        fs::remove_all(e.path(), e2);
-      }
-    }
-  }
+  remove_stale_temporaries(parent.string(), name, {"staging", "old"});
 }
 
 // Each file under a temporary name first, renamed into place when all were
@@ -59,7 +46,7 @@ std::vector<std::string> write_each(const std::string& dir, const std::vector<st
   for (const auto& [name, content] : files) {
     const fs::path target = fs::path(dir) / name;
     const fs::path tmp = fs::path(dir) / fmt::format(".{}.tmp.{}", name, ::getpid());
-    fs::remove(tmp, ec);  // a leftover of an earlier process with this pid
+    remove_stale_temporaries(dir, name, {"tmp"});  // of killed reports (and our pid)
     try {
       write_new_file(tmp.string(), content, target.string());
     } catch (const std::runtime_error& e) {

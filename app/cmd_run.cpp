@@ -182,6 +182,9 @@ int run_experiment(const RunArgs& a) {
   meta.config_json = experiment::config_json(spec);
   // One writer at a time, for the run's whole life (before --force may discard anything).
   const store::WriterLock lock(db_path);
+  if (!lock.removed_leftovers().empty())
+    std::fprintf(stderr, "deixis run: %s: removed %zu temporary file(s) a killed run or merge left beside it\n",
+                 db_path.c_str(), lock.removed_leftovers().size());
   store::ResultStore db = [&] {
     try {
       return store::ResultStore::open(db_path, meta, a.force);

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "common/leftovers.hpp"
+
 namespace deixis::app {
 
 bool is_plain_file_name(const std::string& name) {
@@ -57,7 +59,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec)) throw std::runtime_error(fmt::format("{}: folder {} does not exist", path, dir.string()));
   const fs::path tmp = dir / fmt::format(".{}.tmp.{}", target.filename().string(), ::getpid());
-  fs::remove(tmp, ec);  // a leftover of an earlier process with this pid
+  remove_stale_temporaries(dir.string(), target.filename().string(), {"tmp"});  // of killed writers (and our pid)
   write_new_file(tmp.string(), content, path);
   fs::rename(tmp, target, ec);
   if (ec) {

@@ -34,3 +34,13 @@ foreach(dir ${test_dirs})
   gtest_discover_tests(${mod}_test WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${mod})
 endforeach()
+
+# The crash-consistency tests run the real binary under this LD_PRELOAD shim,
+# which kills it at its N-th file-system write (tests/support/fault_shim.cpp).
+add_library(deixis_fault_shim MODULE ${CMAKE_CURRENT_SOURCE_DIR}/support/fault_shim.cpp)
+target_link_libraries(deixis_fault_shim PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(deixis_fault_shim PROPERTIES PREFIX "")
+if(TARGET app_test)
+  add_dependencies(app_test deixis_fault_shim)
+  target_compile_definitions(app_test PRIVATE DEIXIS_FAULT_SHIM="$<TARGET_FILE:deixis_fault_shim>")
+endif()

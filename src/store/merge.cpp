@@ -177,7 +177,7 @@ MergeStats merge_databases(const std::string& out, const std::vector<std::string
   detail::remove_db_files(tmp);
   try {
     meta.updated_utc = utc_now();
-    ResultStore o = MergeAccess::create_at(tmp, meta);
+    ResultStore o = MergeAccess::create_at(tmp, meta, out);
     merge_into(o, ins, inputs, out, stats);
   } catch (...) {
     detail::remove_db_files(tmp);

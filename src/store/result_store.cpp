@@ -78,7 +78,8 @@ std::string diagnose_write_failure(const std::string& path) {
   rlimit lim{};
   if (::getrlimit(RLIMIT_FSIZE, &lim) == 0 && lim.rlim_cur != RLIM_INFINITY) {
     // The database, its side files, and the temporary it is built in.
-    for (const auto& f : {path, path + "-wal", path + "-journal", temp_beside(path, "creating")}) {
+    for (const auto& f : {path, path + "-wal", path + "-journal", temp_beside(path, "creating"),
+                          temp_beside(path, "merging"), temp_beside(path, "merging") + "-wal"}) {
       std::error_code ec;
       const auto size = fs::file_size(f, ec);
       if (!ec && size + 65536 > lim.rlim_cur)
@@ -690,10 +691,11 @@ void Transaction::commit() {
   owns_ = false;
 }
 
-ResultStore MergeAccess::create_at(const std::string& path, const ExperimentMeta& meta) {
-  check_creatable(path);
-  create_file_or_clean(path, meta, path);
+ResultStore MergeAccess::create_at(const std::string& path, const ExperimentMeta& meta, const std::string& shown) {
+  check_creatable(shown);
+  create_file_or_clean(path, meta, shown);
   auto im = connect(path, false);
+  im->path = shown;  // messages only: the connection keeps its own file
   im->load_meta();
   return ResultStore(std::move(im));
 }

@@ -145,8 +145,9 @@ class Transaction {
 struct MergeAccess {
   static ResultStore::Impl& impl(ResultStore& s) { return *s.impl_; }
   static const ResultStore::Impl& impl(const ResultStore& s) { return *s.impl_; }
-  // Creates a fresh database at `path` (which must not exist) holding `meta` as is.
-  static ResultStore create_at(const std::string& path, const ExperimentMeta& meta);
+  // Creates a fresh database at `path` (which must not exist) holding `meta`
+  // as is; its messages name `shown` (the file the user asked for).
+  static ResultStore create_at(const std::string& path, const ExperimentMeta& meta, const std::string& shown);
 };
 
 }  // namespace deixis::store

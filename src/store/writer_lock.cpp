@@ -7,10 +7,12 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 #include <fmt/format.h>
 
+#include "common/leftovers.hpp"
 #include "common/version.hpp"
 #include "store/result_store.hpp"
 #include "common/utc.hpp"
@@ -67,6 +69,11 @@ WriterLock::WriterLock(const std::string& db_path) : path_(db_path + ".lock") {
     const ssize_t w = ::pwrite(fd_, me.data(), me.size(), 0);
     (void)w;  // the lock holds without the note
   }
+  // Only a writer of this database builds its temporaries, and writers hold
+  // this lock: those of a dead process can go.
+  const std::filesystem::path p(db_path);
+  removed_ = remove_stale_temporaries(p.has_parent_path() ? p.parent_path().string() : ".", p.filename().string(),
+                                      {"creating", "merging"});
 }
 
 WriterLock::~WriterLock() {

@@ -9,6 +9,7 @@
 // network file system (older NFS): there, run one writer per database
 // (docs/reliability.md).
 #include <string>
+#include <vector>
 
 namespace deixis::store {
 
@@ -23,10 +24,14 @@ class WriterLock {
   WriterLock& operator=(const WriterLock&) = delete;
 
   const std::string& path() const { return path_; }  // DB.lock
+  // Temporaries of the database left by killed writers (`.DB.creating.PID`,
+  // `.DB.merging.PID` and their -wal/-shm), removed once the lock was taken.
+  const std::vector<std::string>& removed_leftovers() const { return removed_; }
 
  private:
   std::string path_;
   int fd_ = -1;
+  std::vector<std::string> removed_;
 };
 
 }  // namespace deixis::store
