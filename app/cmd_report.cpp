@@ -107,9 +107,9 @@ std::vector<std::string> write_all(const std::string& dir, const std::vector<std
   bool has_subfolders = false;
   if (fs::is_directory(target, ec))
     for (const auto& e : fs::directory_iterator(target, ec)) has_subfolders = has_subfolders || e.is_directory();
+  remove_stale(parent, target.filename().string());
   if (has_subfolders) return write_each(dir, files);
 
-  remove_stale(parent, target.filename().string());
   const fs::path staging = parent / fmt::format(".{}.staging.{}", target.filename().string(), ::getpid());
   fs::remove_all(staging, ec);  // a leftover of an earlier process with this pid
   fs::create_directory(staging, ec);

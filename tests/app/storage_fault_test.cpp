@@ -488,6 +488,24 @@ TEST_P(FullDisk, ADatabaseThatCannotBeCreatedLeavesNothing) {
   EXPECT_EQ(folder_listing(dir_here_), before) << joined(folder_listing(dir_here_));
 }
 
+// The merge is built under a hidden temporary name: its error names OUT,
+// the file the user gave, and leaves nothing (no OUT, no temporary).
+TEST_P(FullDisk, AMergeThatDoesNotFitNamesTheOutputNotItsTemporary) {
+  if (!prepare()) GTEST_SKIP() << GetParam() << ": " << why_;
+  ChildOptions opt;
+  if (GetParam() == "tmpfs") fill(dir_here_);
+  else opt.max_file_bytes = 64 * 1024;  // the smoke database (with traces) is far larger
+  const auto before = folder_listing(dir_here_);
+  const std::string out = dir_here_ + "/merged.db";
+  const auto r = run_deixis_with({"merge", out, *db_}, opt);
+  EXPECT_EQ(r.signal, 0);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find(out + ": "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(words()), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(".merging."), std::string::npos) << r.err;
+  EXPECT_EQ(folder_listing(dir_here_), before) << joined(folder_listing(dir_here_));
+}
+
 TEST_P(FullDisk, AReportThatDoesNotFitLeavesTheOldOneAsItWas) {
   if (!prepare()) GTEST_SKIP() << GetParam() << ": " << why_;
   // A report of another result set is there already.
