@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -111,6 +112,24 @@ void print_table(const store::ResultStore& db) {
               "- as successes; success: all executions; plan_ok: executions of found plans)\n");
 }
 
+// A database another build of deixis wrote is resumed, after saying so: if
+// the builds compute differently, the set mixes their results (a new --db
+// keeps them apart). The experiment row and every run record their build.
+void warn_other_builds(const store::ResultStore& db) {
+  std::set<std::string> others;
+  if (db.meta().code_version != code_version()) others.insert(db.meta().code_version);
+  for (const auto& r : db.runs())
+    if (r.code_version != code_version()) others.insert(r.code_version);
+  if (others.empty()) return;
+  std::string list;
+  for (const auto& o : others) list += (list.empty() ? "" : ", ") + o;
+  std::fprintf(stderr,
+               "deixis run: warning: %s holds results written by another build of deixis (%s; this is %s); resuming "
+               "it: if the builds compute differently, the result set mixes their results (use a new --db to keep "
+               "them apart)\n",
+               db.path().c_str(), list.c_str(), code_version().c_str());
+}
+
 // The run's record in the store (runs.details): what was asked for.
 nlohmann::json run_details(const experiment::Spec& spec, const run::Shard& shard, const RunArgs& a) {
   return nlohmann::json{{"experiment_file", spec.source_file},
@@ -192,6 +211,7 @@ int run_experiment(const RunArgs& a) {
       throw std::runtime_error(fmt::format("{}\n(run with --force to discard its results and start over, or use another --db)", e.what()));
     }
   }();
+  warn_other_builds(db);
   for (const auto& env : spec.environments) db.put_environment(env.name, env.file_hash, read_text(env.source_file));
 
   run::RunOptions ro;

@@ -1,5 +1,6 @@
 // The tasks and episodes columns, each declared once; every SQL text that
 // names them is generated here (docs/results-store.md lists them).
+#include <limits>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -12,8 +13,21 @@ namespace deixis::store::detail {
 
 namespace {
 
-std::uint64_t u64(std::int64_t v) { return static_cast<std::uint64_t>(v); }
-int i32(std::int64_t v) { return static_cast<int>(v); }
+// Counts are never negative and fit their field: a value that does not is
+// refused (read_task / load_episodes name its table and column).
+std::uint64_t u64(std::int64_t v) {
+  if (v < 0) throw std::out_of_range("a count below 0");
+  return static_cast<std::uint64_t>(v);
+}
+bool flag(std::int64_t v) {
+  if (v != 0 && v != 1) throw std::out_of_range("not 0 or 1");
+  return v == 1;
+}
+int i32(std::int64_t v) {
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+    throw std::out_of_range("does not fit a 32-bit integer");
+  return static_cast<int>(v);
+}
 
 // The order is the table's column order (appending keeps older files readable).
 const TaskColumn kTaskColumns[] = {
@@ -43,7 +57,11 @@ const TaskColumn kTaskColumns[] = {
      [](const Stmt& s, int c, TaskRecord& t) { t.key.sweep_point = s.text(c); }},
     {"status", "TEXT NOT NULL CHECK (status IN ('done', 'error', 'crashed'))", 1, nullptr,
      [](Stmt& s, int i, const TaskRecord& t, int) { s.bind(i, to_string(t.status)); },
-     [](const Stmt& s, int c, TaskRecord& t) { t.status = parse_task_status(s.text(c)).value_or(TaskStatus::error); }},
+     [](const Stmt& s, int c, TaskRecord& t) {
+       const auto st = parse_task_status(s.text(c));
+       if (!st) throw std::invalid_argument("not done, error or crashed");
+       t.status = *st;
+     }},
     {"error", "TEXT NOT NULL", 1, nullptr,  //
      [](Stmt& s, int i, const TaskRecord& t, int) { s.bind(i, t.error); },
      [](const Stmt& s, int c, TaskRecord& t) { t.error = s.text(c); }},
@@ -119,7 +137,7 @@ const TaskColumn kTaskColumns[] = {
      [](const Stmt& s, int c, TaskRecord& t) { t.plan.success_lb = s.real(c); }},
     {"plan_accepted", "INTEGER NOT NULL DEFAULT 0 CHECK (plan_accepted IN (0, 1))", 2, "0",
      [](Stmt& s, int i, const TaskRecord& t, int) { s.bind(i, t.plan.accepted); },
-     [](const Stmt& s, int c, TaskRecord& t) { t.plan.accepted = s.integer(c) != 0; }},
+     [](const Stmt& s, int c, TaskRecord& t) { t.plan.accepted = flag(s.integer(c)); }},
 };
 
 const EpisodeColumn kEpisodeColumns[] = {
@@ -133,13 +151,13 @@ const EpisodeColumn kEpisodeColumns[] = {
      [](Stmt& s, int i, const std::string&, const EpisodeRow& e) { s.bind(i, std::to_string(e.seed)); },
      [](const Stmt& s, int c, EpisodeRow& e) {
        const std::string t = s.text(c);
-       std::size_t used = 0;
-       e.seed = std::stoull(t, &used);  // throws std::invalid_argument / out_of_range
-       if (used != t.size()) throw std::invalid_argument("bad seed");
+       if (t.empty() || t.size() > 20 || t.find_first_not_of("0123456789") != std::string::npos)
+         throw std::invalid_argument("not a decimal seed");
+       e.seed = std::stoull(t);  // throws std::out_of_range above 2^64 - 1
      }},
     {"success", "INTEGER NOT NULL CHECK (success IN (0, 1))", 1, nullptr,
      [](Stmt& s, int i, const std::string&, const EpisodeRow& e) { s.bind(i, e.success); },
-     [](const Stmt& s, int c, EpisodeRow& e) { e.success = s.integer(c) != 0; }},
+     [](const Stmt& s, int c, EpisodeRow& e) { e.success = flag(s.integer(c)); }},
     {"outcome", "TEXT NOT NULL", 1, nullptr,
      [](Stmt& s, int i, const std::string&, const EpisodeRow& e) { s.bind(i, e.outcome); },
      [](const Stmt& s, int c, EpisodeRow& e) { e.outcome = s.text(c); }},

@@ -155,10 +155,36 @@ std::string Stmt::text(int c) const {
   return p ? std::string(reinterpret_cast<const char*>(p), sqlite3_column_bytes(s_, c)) : std::string();
 }
 double Stmt::real(int c) const {
-  if (sqlite3_column_type(s_, c) == SQLITE_NULL) return std::numeric_limits<double>::quiet_NaN();
+  const int type = sqlite3_column_type(s_, c);
+  if (type == SQLITE_NULL) return std::numeric_limits<double>::quiet_NaN();
+  if (type != SQLITE_FLOAT && type != SQLITE_INTEGER) bad_value(c, "is not a number");
   return sqlite3_column_double(s_, c);
 }
-std::int64_t Stmt::integer(int c) const { return sqlite3_column_int64(s_, c); }
+std::int64_t Stmt::integer(int c) const {
+  if (sqlite3_column_type(s_, c) != SQLITE_INTEGER) bad_value(c, "is not a whole number");
+  return sqlite3_column_int64(s_, c);
+}
+std::string Stmt::where(int c) const {
+  const char* table = sqlite3_column_table_name(s_, c);
+  const char* origin = sqlite3_column_origin_name(s_, c);
+  const char* name = origin ? origin : sqlite3_column_name(s_, c);
+  return table ? fmt::format("table '{}', column '{}'", table, name ? name : "?")
+               : fmt::format("column '{}'", name ? name : "?");
+}
+void Stmt::bad_value(int c, std::string_view why) const {
+  std::string shown;
+  switch (sqlite3_column_type(s_, c)) {
+    case SQLITE_NULL: shown = "NULL"; break;
+    case SQLITE_BLOB: shown = fmt::format("a {}-byte blob", sqlite3_column_bytes(s_, c)); break;
+    default: {
+      std::string v = text(c);
+      if (v.size() > 40) v = v.substr(0, 40) + "...";
+      shown = "'" + v + "'";
+    }
+  }
+  throw NotADeixisDatabase(fmt::format("{}: {}: {} {} (a tampered or corrupt database; refusing to read it)", path_,
+                                       where(c), shown, why));
+}
 std::string Stmt::blob(int c) const {
   const void* p = sqlite3_column_blob(s_, c);
   return p ? std::string(static_cast<const char*>(p), sqlite3_column_bytes(s_, c)) : std::string();
@@ -615,6 +641,17 @@ void ResultStore::Impl::load_meta() {
          "WHERE id = 1");
   if (!s.step()) throw NotADeixisDatabase(fmt::format("{}: is a deixis database without an experiment record", path));
   meta = {s.text(0), s.text(1), s.text(2), s.text(3), s.text(4), s.text(5), s.text(6)};
+  // The definition must be what its hash says: an edited config would label
+  // results with a definition that did not make them.
+  std::string canonical;
+  try {
+    canonical = nlohmann::json::parse(meta.config_json).dump();
+  } catch (const nlohmann::json::exception& e) {
+    s.bad_value(1, fmt::format("is not valid JSON ({})", e.what()));
+  }
+  if (hex64(stable_hash(canonical)) != meta.config_hash)
+    s.bad_value(1, fmt::format("does not match the config_hash beside it ({}): edited after it was written",
+                               meta.config_hash));
 }
 
 void ResultStore::Impl::insert_task(const TaskRecord& t, int attempts) {
@@ -640,7 +677,14 @@ void ResultStore::Impl::insert_task(const TaskRecord& t, int attempts) {
 TaskRecord ResultStore::Impl::read_task(const Stmt& s) {
   TaskRecord t;
   int i = 0;
-  for (const auto& c : detail::task_columns()) c.read(s, i++, t);
+  for (const auto& c : detail::task_columns()) {
+    try {
+      c.read(s, i, t);
+    } catch (const std::logic_error& e) {  // invalid_argument, out_of_range: a value out of its range
+      s.bad_value(i, fmt::format("is invalid ({})", e.what()));
+    }
+    ++i;
+  }
   return t;
 }
 
@@ -654,9 +698,8 @@ void ResultStore::Impl::load_episodes(TaskRecord& t) {
     for (const auto& c : detail::episode_columns()) {
       try {
         c.read(s, i, e);
-      } catch (const std::logic_error&) {  // invalid_argument, out_of_range
-        throw NotADeixisDatabase(
-            fmt::format("{}: task {}: bad {} '{}' (corrupt)", path, t.task_id, c.name, s.text(i)));
+      } catch (const std::logic_error& e) {  // invalid_argument, out_of_range
+        s.bad_value(i, fmt::format("is invalid (task {}: {})", t.task_id, e.what()));
       }
       ++i;
     }
@@ -888,8 +931,10 @@ std::vector<RunInfo> ResultStore::runs() const {
   auto& s = impl_->st(
       "SELECT run_id, started_utc, ended_utc, code_version, host, details_json, status, tasks_written FROM runs "
       "ORDER BY run_id");
-  while (s.step())
+  while (s.step()) {
     out.push_back({s.integer(0), s.text(1), s.text(2), s.text(3), s.text(4), s.text(5), s.text(6), s.integer(7)});
+    if (!nlohmann::json::accept(out.back().details_json)) s.bad_value(5, "is not valid JSON");
+  }
   s.reset();
   return out;
 }

@@ -49,11 +49,16 @@ class Stmt {
   void run();   // steps to completion
   void reset();
 
+  // Typed reads check the stored type: a tampered value ('abc' in an INTEGER
+  // column) throws NotADeixisDatabase naming the table and column, never reads as 0.
   std::string text(int c) const;
-  double real(int c) const;  // NULL -> NaN
+  double real(int c) const;  // NULL -> NaN; an integer is a number too
   std::int64_t integer(int c) const;
   std::string blob(int c) const;
   bool is_null(int c) const;
+  // "table 'T', column 'C'" of result column c (its origin in the schema).
+  std::string where(int c) const;
+  [[noreturn]] void bad_value(int c, std::string_view why) const;
 
  private:
   sqlite3* db_;

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <thread>
 #include <vector>
@@ -84,6 +85,85 @@ TEST(HostileFiles, RenamedColumnIsAnErrorNamingItNotACrash) {
     EXPECT_NE(r.err.find(says), std::string::npos) << args[0] << ": " << r.err;
   }
   for (const auto& f : test::folder_listing(dir)) EXPECT_TRUE(f == "s.db" || f == "s.db.lock") << f << " left behind";
+}
+
+void sql(const std::string& db, const std::string& statements) {
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  char* err = nullptr;
+  EXPECT_EQ(sqlite3_exec(h, statements.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+  sqlite3_free(err);
+  sqlite3_close(h);
+}
+
+// Every value read is checked for its type and range: a tampered value is
+// an error naming the table and column (and the value), never read as 0.
+TEST(HostileFiles, TamperedValuesAreClearErrorsNamingTableAndColumn) {
+  const auto dir = test::temp_dir("tampered-values");
+  const std::string good = dir + "/good.db";
+  const auto smoke = test::source_path("experiments/smoke.yaml");
+  ASSERT_EQ(test::run_deixis({"run", smoke, "--db", good, "--progress", "none"}, test::source_dir()).exit_code, 0);
+  const std::string one_episode = " WHERE task_id = (SELECT MIN(task_id) FROM episodes) AND repetition = 0";
+  const std::string one_task = " WHERE task_id = (SELECT MIN(task_id) FROM tasks)";
+  struct Case {
+    std::string name, tamper, says;
+  };
+  int i = 0;
+  for (const auto& c : std::vector<Case>{
+           {"text in an integer column", "UPDATE episodes SET steps = 'abc'" + one_episode,
+            "table 'episodes', column 'steps': 'abc' is not a whole number"},
+           {"text in a real column", "UPDATE episodes SET path_length_m = 'far'" + one_episode,
+            "table 'episodes', column 'path_length_m': 'far' is not a number"},
+           {"a negative count", "UPDATE tasks SET plan_expansions = -3" + one_task,
+            "table 'tasks', column 'plan_expansions': '-3' is invalid"},
+           {"a count past 32 bits", "UPDATE tasks SET plan_n_commands = 9000000000" + one_task,
+            "table 'tasks', column 'plan_n_commands': '9000000000' is invalid"},
+           {"a negative seed", "UPDATE episodes SET seed = '-1'" + one_episode,
+            "table 'episodes', column 'seed': '-1' is invalid"},
+           {"an unknown status", "PRAGMA ignore_check_constraints = 1; UPDATE tasks SET status = 'fine'" + one_task,
+            "table 'tasks', column 'status': 'fine' is invalid"},
+           {"a success of 7", "PRAGMA ignore_check_constraints = 1; UPDATE episodes SET success = 7" + one_episode,
+            "table 'episodes', column 'success': '7' is invalid"},
+           {"config that is not JSON", "UPDATE experiment SET config_json = '{not json'",
+            "table 'experiment', column 'config_json': '{not json' is not valid JSON"},
+           {"config edited", "UPDATE experiment SET config_json = '{}'",
+            "table 'experiment', column 'config_json': '{}' does not match the config_hash"},
+           {"run details that are not JSON", "UPDATE runs SET details_json = '{oops'",
+            "table 'runs', column 'details_json': '{oops' is not valid JSON"}}) {
+    SCOPED_TRACE(c.name);
+    const std::string db = dir + "/t" + std::to_string(++i) + ".db";
+    std::filesystem::copy_file(good, db);
+    sql(db, c.tamper);
+    const auto r = run_or_kill({"report", db, "--out", dir + "/rep" + std::to_string(i)});
+    EXPECT_EQ(r.signal, 0) << r.err;
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find(db + ": " + c.says), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/rep" + std::to_string(i)));
+  }
+  // run and compare read the same way.
+  const std::string db = dir + "/t1.db";
+  auto r = run_or_kill({"compare", good, db});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("table 'episodes', column 'steps'"), std::string::npos) << r.err;
+  r = run_or_kill({"run", smoke, "--db", dir + "/t8.db", "--progress", "none"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("table 'experiment', column 'config_json'"), std::string::npos) << r.err;
+}
+
+// A database another build wrote is resumed after a warning that says so.
+TEST(HostileFiles, ADatabaseOfAnotherBuildIsResumedAfterAWarning) {
+  const auto dir = test::temp_dir("other-build");
+  const std::string db = dir + "/s.db";
+  const auto smoke = test::source_path("experiments/smoke.yaml");
+  ASSERT_EQ(test::run_deixis({"run", smoke, "--db", db, "--progress", "none"}, test::source_dir()).exit_code, 0);
+  sql(db, "UPDATE experiment SET code_version = 'v0.0-old'; UPDATE runs SET code_version = 'v0.0-old'");
+  const auto r = test::run_deixis({"run", smoke, "--db", db, "--progress", "none"}, test::source_dir());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: " + db + " holds results written by another build of deixis (v0.0-old; this is "),
+            std::string::npos)
+      << r.err;
+  const auto again = test::run_deixis({"run", smoke, "--db", dir + "/fresh.db", "--progress", "none"}, test::source_dir());
+  EXPECT_EQ(again.err.find("warning"), std::string::npos) << again.err;
 }
 
 // The report folder is one set: a report killed at any of its renames leaves
