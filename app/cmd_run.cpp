@@ -39,6 +39,7 @@ struct RunArgs {
   std::string experiment, db, shard, progress = "auto", summary_json, catalog_dir = "catalog";
   std::vector<std::string> params;
   int threads = 0, max_attempts = 3;
+  long long max_episodes = 0;
   bool force = false, dry_run = false;
 };
 
@@ -136,7 +137,7 @@ nlohmann::json run_details(const experiment::Spec& spec, const run::Shard& shard
                         {"experiment_hash", spec.file_hash},
                         {"shard", fmt::format("{}/{}", shard.index, shard.count)},
                         {"shard_source", shard.source},
-                        {"threads", a.threads > 0 ? a.threads : static_cast<int>(std::thread::hardware_concurrency())},
+                        {"threads", run::usable_threads(a.threads)},
                         {"params", a.params},
                         {"max_attempts", a.max_attempts},
                         {"pid", static_cast<long>(getpid())}};
@@ -174,6 +175,7 @@ int run_experiment(const RunArgs& a) {
   load::ExperimentOptions lo;
   lo.catalog_dir = a.catalog_dir;
   lo.params_origin = "--param";
+  lo.max_episodes = a.max_episodes;
   for (const auto& p : a.params) lo.params.push_back(experiment::parse_assignment(p));
   const auto spec = load::load_experiment(a.experiment, lo);  // InputError: exit 1, nothing written
 
@@ -216,6 +218,9 @@ int run_experiment(const RunArgs& a) {
 
   run::RunOptions ro;
   ro.threads = a.threads;
+  if (const int used = run::usable_threads(a.threads); a.threads > used)
+    std::fprintf(stderr, "deixis run: --threads %d: using %d, the most this machine gives this process (TBB)\n",
+                 a.threads, used);
   ro.max_attempts = a.max_attempts;
   ro.progress = run::parse_progress_mode(a.progress);
   db.begin_run(run_details(spec, shard, a).dump());
@@ -257,6 +262,19 @@ int run_experiment(const RunArgs& a) {
   return 0;
 }
 
+// A whole number >= 1, refused in words (CLI11's PositiveNumber says
+// "Value 0 not in range 0.000000 to 1797...").
+CLI::Validator at_least_one(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& v) -> std::string {
+        const auto digits = v.find_first_not_of("0123456789");
+        if (v.empty() || digits != std::string::npos || v.size() > 15 || std::stoll(v) < 1)
+          return fmt::format("must be a whole number of at least 1 ({}), got '{}'", what, v);
+        return "";
+      },
+      "N>=1");
+}
+
 }  // namespace
 
 void add_run(CLI::App& app, int& exit_code) {
@@ -276,8 +294,12 @@ void add_run(CLI::App& app, int& exit_code) {
   cmd->add_option("--summary-json", a->summary_json, "Write run statistics (tasks, episodes, sim_steps, wall_s, steps_per_s, ...) here");
   cmd->add_option("--max-attempts", a->max_attempts,
                   "Runs that may die while running a task before it is recorded as crashed")
-      ->check(CLI::PositiveNumber)
+      ->check(at_least_one("runs that may die in a task before it is recorded as crashed"))
       ->capture_default_str();
+  cmd->add_option("--max-episodes", a->max_episodes,
+                  "Bound on the experiment's episodes (tasks x repetitions); default the experiment's max_episodes, "
+                  "else 10,000,000")
+      ->check(at_least_one("a bound on the experiment's episodes"));
   cmd->add_flag("--dry-run", a->dry_run, "Check and expand the experiment, print its task counts, write nothing");
   cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/)")->capture_default_str();
   cmd->callback([a, &exit_code] { exit_code = run_experiment(*a); });

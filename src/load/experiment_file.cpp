@@ -34,6 +34,9 @@ constexpr std::size_t kMaxSweepPoints = 100000;
 // Tasks of one experiment: the loader and `deixis run` hold them all in memory
 // (about 200 bytes each); a 10 kB file could otherwise name billions.
 constexpr double kMaxTasks = 1000000;
+// Episodes of one experiment unless it says more (`max_episodes`): a sanity
+// bound against a typo in repetitions or a sweep grid (10^11 were accepted).
+constexpr long long kDefaultMaxEpisodes = 10000000;
 
 std::string suggest(const std::string& word, const std::vector<std::string>& known) {
   if (auto hint = did_you_mean(word, known, std::max<size_t>(3, word.size() / 3)); !hint.empty()) return hint;
@@ -174,6 +177,8 @@ class SpecReader {
     read_pair_ids("goals", false, spec.goals);
     m.finish();
   }
+  // The file's `max_episodes` (not part of the definition: raising it changes no result).
+  long long max_episodes = kDefaultMaxEpisodes;
 
  private:
   void read_name(const std::string& stem);
@@ -293,6 +298,8 @@ void SpecReader::read_counts() {
     if (auto v = int_in(ctx, *n, "$.repetitions", 1, kMaxRepetitions)) spec.repetitions = static_cast<int>(*v);
   if (auto n = m.get("seed", false))
     if (auto v = int_in(ctx, *n, "$.seed", 0, 9000000000000000LL)) spec.seed = static_cast<std::uint64_t>(*v);
+  if (auto n = m.get("max_episodes", false))
+    if (auto v = int_in(ctx, *n, "$.max_episodes", 1, 1000000000000000LL)) max_episodes = *v;
   spec.traces = std::min(1, spec.repetitions);
   if (auto n = m.get("traces", false))
     if (auto v = int_in(ctx, *n, "$.traces", 0, kMaxTraces)) {
@@ -591,7 +598,9 @@ ExperimentCheck finish(Ctx& ctx, std::optional<YAML::Node> root, const std::stri
   if (root) {
     experiment::Spec spec;
     spec.source_file = file;
-    SpecReader(ctx, *root, opt, spec).read(stem);
+    SpecReader reader(ctx, *root, opt, spec);
+    reader.read(stem);
+    const long long max_episodes = opt.max_episodes > 0 ? opt.max_episodes : reader.max_episodes;
     if (!ctx.failed()) {
       try {
         const auto points = experiment::sweep_points(spec);
@@ -613,6 +622,12 @@ ExperimentCheck finish(Ctx& ctx, std::optional<YAML::Node> root, const std::stri
           ctx.error(*root, "$", fmt::format("the experiment expands to {:.0f} tasks ({} sweep points x {:.0f} start-goal "
                                             "pairs x {:.0f} primitive sets), more than {:.0f}: split it into several "
                                             "experiments", count, points.size(), pairs, sets, kMaxTasks));
+        } else if (count * spec.repetitions > static_cast<double>(max_episodes)) {
+          ctx.error(*root, "$", fmt::format("the experiment has {:.0f} episodes ({:.0f} tasks x {} repetitions), more "
+                                            "than the bound of {}{}: set max_episodes higher in the experiment to run "
+                                            "it anyway",
+                                            count * spec.repetitions, count, spec.repetitions, max_episodes,
+                                            opt.max_episodes > 0 ? " given with the command" : ""));
         } else if (experiment::expand(spec, points).empty()) {
           ctx.error(*root, "$", "the experiment expands to no tasks (no start-goal pairs)");
         }

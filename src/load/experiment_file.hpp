@@ -20,6 +20,9 @@ struct ExperimentOptions {
   // are located at `params_origin` (the CLI: "--param").
   std::vector<std::pair<std::string, double>> params;
   std::string params_origin = "overrides";
+  // Bound on the experiment's episodes (tasks x repetitions); 0 = the file's
+  // `max_episodes`, else 10,000,000.
+  long long max_episodes = 0;
 };
 
 struct ExperimentCheck {

@@ -421,11 +421,24 @@ std::optional<double> read_number(Ctx& ctx, const YAML::Node& n, const std::stri
 std::optional<long long> read_int(Ctx& ctx, const YAML::Node& n, const std::string& path) {
   auto v = read_number(ctx, n, path);
   if (!v) return std::nullopt;
-  if (std::floor(*v) != *v || std::abs(*v) > 9.0e15) {
+  if (std::floor(*v) != *v) {
     ctx.error(n, path, fmt::format("expected a whole number, got '{}'", n.Scalar()));
     return std::nullopt;
   }
-  return static_cast<long long>(*v);
+  // Plain digits are read exactly (a double loses them past 2^53); a whole
+  // number too large is out of range, not "not a whole number".
+  const std::string& s = n.Scalar();
+  const std::size_t digits_from = !s.empty() && (s[0] == '-' || s[0] == '+') ? 1 : 0;
+  if (s.size() > digits_from && s.find_first_not_of("0123456789", digits_from) == std::string::npos) {
+    errno = 0;
+    const long long x = std::strtoll(s.c_str(), nullptr, 10);
+    if (errno != ERANGE) return x;
+  } else if (std::abs(*v) <= 9.0e15) {
+    return static_cast<long long>(*v);
+  }
+  ctx.error(n, path, fmt::format("'{}' is out of range (whole numbers beyond 9e15 must be written in digits and fit "
+                                 "a signed 64-bit integer)", s));
+  return std::nullopt;
 }
 
 std::optional<std::string> read_string(Ctx& ctx, const YAML::Node& n, const std::string& path) {
@@ -435,7 +448,7 @@ std::optional<std::string> read_string(Ctx& ctx, const YAML::Node& n, const std:
   }
   const std::string& s = n.Scalar();
   for (unsigned char c : s)
-    if (c < 0x20 && c != '\n' && c != '\t') {
+    if (c < 0x20 && c != '\n' && c != '\r' && c != '\t') {  // labels may hold line breaks (CRLF too)
       ctx.error(n, path, "string contains a control character");
       return std::nullopt;
     }

@@ -21,6 +21,7 @@
 #include <fmt/format.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/info.h>
 #include <tbb/task_arena.h>
 
 #include "common/error.hpp"
@@ -428,6 +429,11 @@ class ParallelRun {
 
 }  // namespace
 
+int usable_threads(int requested) {
+  const int most = std::max(1, tbb::info::default_concurrency());
+  return requested > 0 ? std::min(requested, most) : most;
+}
+
 ProgressMode parse_progress_mode(const std::string& s) {
   if (s == "auto") return ProgressMode::automatic;
   if (s == "bar") return ProgressMode::bar;
@@ -446,7 +452,7 @@ RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment:
   RunSummary s;
   s.tasks_total = total_tasks;
   s.tasks_shard = tasks.size();
-  s.threads = opt.threads > 0 ? opt.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  s.threads = usable_threads(opt.threads);
   if (opt.max_attempts < 1) throw contract_violation(fmt::format("RunOptions::max_attempts must be >= 1, got {}", opt.max_attempts));
 
   auto timed = [&](const std::function<void()>& fn) {

@@ -55,6 +55,11 @@ struct RunSummary {
   std::size_t unstarted = 0;     // tasks of the shard left for a later run
 };
 
+// The threads a run with `requested` threads uses (0 = all): at most TBB's
+// concurrency for this process (its cores, affinity mask included), which an
+// arena cannot exceed; RunSummary::threads and the runs table record this.
+int usable_threads(int requested);
+
 // `tasks` are this shard's tasks; `total_tasks` the experiment's count (for the summary).
 // Throws store::StoreError when writing fails (after stopping the workers).
 RunSummary run_tasks(const experiment::Spec& spec, const std::vector<experiment::SweepPoint>& points,

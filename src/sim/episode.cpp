@@ -45,6 +45,11 @@ void Simulator::check(const Command& c) const {
   if (static_cast<int>(c.landmarks.size()) != need)
     throw std::invalid_argument(fmt::format("{} takes {} landmark{}, got {}", c.primitive, need, need == 1 ? "" : "s",
                                             c.landmarks.size()));
+  for (std::size_t i = 0; i < c.landmarks.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.landmarks[i] == c.landmarks[j])  // go_between:a+a is no "between"
+        throw std::invalid_argument(fmt::format("{} takes {} different landmarks, got '{}' twice", c.primitive, need,
+                                                c.landmarks[i]));
   for (const auto& l : c.landmarks)
     if (!world_.env().find_landmark(l))
       throw std::invalid_argument(fmt::format("unknown landmark '{}' in environment '{}'", l, world_.env().name));

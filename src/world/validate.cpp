@@ -79,18 +79,24 @@ std::string bad_id(const std::string& id, const char* extra) {
   if (!id.empty() && std::string_view("=+-@").find(id[0]) != std::string_view::npos)
     return fmt::format("must not start with '{}' (a spreadsheet would read the CSV cell as a formula)", id[0]);
   for (char c : id) {
-    if (c == '\n') return "must not contain a line break";
+    if (c == '\n' || c == '\r') return "must not contain a line break";
     if (c == '\t') return "must not contain a tab";
     for (const char* e = extra; *e; ++e)
       if (c == *e)
-        return fmt::format("must not contain '{}' (commands name landmarks as approach:L and go_between:L1+L2, "
-                           "separated by ',')", c);
+        return c == ' ' ? std::string("must not contain a space (commands name landmarks as approach:L)")
+                        : fmt::format("must not contain '{}' (commands name landmarks as approach:L and "
+                                      "go_between:L1+L2, separated by ',' or, in CSV cells, ';')", c);
   }
   return "";
 }
 
-// Landmark ids are named in commands. (The planner's edge cache keys on that text too.)
-constexpr const char* kLandmarkIdForbidden = ",+";
+// Landmark ids are named in commands (sim/command.hpp: P:L, P:L1+L2, joined
+// by ',' or ';'), starts and goals beside them in CSV rows and options: each
+// must stay one unambiguous word of that grammar. (The planner's edge cache
+// keys on the command text too.)
+constexpr const char* kLandmarkIdForbidden = ",+;: ";
+// A goal the robot can stop in: below this (m) a radius is a typo or a unit error.
+constexpr double kMinGoalRadius = 1e-3;
 
 template <class T>
 void check_ids(const std::vector<T>& v, const std::string& kind, Diagnostics& out, const char* extra = "") {
@@ -136,12 +142,13 @@ Diagnostics validate(const Environment& env, const ValidationOptions& opt) {
   }
   check_ids(env.obstacles, "obstacles", out);
   check_ids(env.landmarks, "landmarks", out, kLandmarkIdForbidden);
-  check_ids(env.starts, "starts", out);
-  check_ids(env.goals, "goals", out);
+  check_ids(env.starts, "starts", out, kLandmarkIdForbidden);
+  check_ids(env.goals, "goals", out, kLandmarkIdForbidden);
 
   for (size_t i = 0; i < env.goals.size(); ++i)
-    if (!(env.goals[i].radius > 0))
-      err(fmt::format("$.goals[{}].radius", i), fmt::format("radius must be > 0, got {}", env.goals[i].radius));
+    if (!(env.goals[i].radius >= kMinGoalRadius))
+      err(fmt::format("$.goals[{}].radius", i),
+          fmt::format("radius must be at least {} m, got {} m", kMinGoalRadius, env.goals[i].radius));
   for (size_t i = 0; i < env.landmarks.size(); ++i) {
     const auto& m = env.landmarks[i].motion;
     if (m.kind == LandmarkMotion::Kind::polyline) {

@@ -224,7 +224,7 @@ TEST(Validate, SeveralProblemsAreAllReportedInFileOrder) {
   EXPECT_EQ(lines[0].rfind("bad/several_problems.yaml:5:14: $.obstacles[0].polygon: polygon is self-intersecting", 0), 0u) << lines[0];
   EXPECT_EQ(lines[1].rfind("bad/several_problems.yaml:9:13: $.landmarks[0].facing: expected a number", 0), 0u) << lines[1];
   EXPECT_EQ(lines[2].rfind("bad/several_problems.yaml:13:5: $.starts[0].colour: unknown key 'colour'", 0), 0u) << lines[2];
-  EXPECT_EQ(lines[3].rfind("bad/several_problems.yaml:17:13: $.goals[0].radius: radius must be > 0", 0), 0u) << lines[3];
+  EXPECT_EQ(lines[3].rfind("bad/several_problems.yaml:17:13: $.goals[0].radius: radius must be at least 0.001 m", 0), 0u) << lines[3];
 }
 
 TEST(Validate, SeveralFilesReportEachAndCountTheInvalid) {

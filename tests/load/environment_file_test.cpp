@@ -519,8 +519,8 @@ TEST(EnvironmentText, GoalRadiusMustBePositive) {
                                "  - {id: b, at: [6, 5], radius: -2}\n"
                                "  - {id: c, at: [7, 5], radius: 1e-3}\n");
   expect_invalid(r, 2);
-  expect_problem(r, 5, 33, "$.goals[0].radius", {"must be > 0"});
-  expect_problem(r, 6, 33, "$.goals[1].radius", {"must be > 0", "-2"});
+  expect_problem(r, 5, 33, "$.goals[0].radius", {"must be at least 0.001 m"});
+  expect_problem(r, 6, 33, "$.goals[1].radius", {"must be at least 0.001 m", "-2 m"});
 }
 
 TEST(EnvironmentText, PathologicalNestingIsAnError) {

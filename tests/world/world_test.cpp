@@ -318,8 +318,8 @@ TEST(Validate, IdsNamesRadiiAndMotion) {
   EXPECT_TRUE(has(d, "$.landmarks[3].id", "duplicate landmark id 'exit'")) << all(d);
   EXPECT_TRUE(has(d, "$.starts[1].id", "must not be empty")) << all(d);
   EXPECT_TRUE(has(d, "$.goals[1].id", "duplicate goal id 'corner'")) << all(d);
-  EXPECT_TRUE(has(d, "$.goals[1].radius", "> 0")) << all(d);
-  EXPECT_TRUE(has(d, "$.goals[2].radius", "> 0")) << all(d);
+  EXPECT_TRUE(has(d, "$.goals[1].radius", "at least 0.001 m")) << all(d);
+  EXPECT_TRUE(has(d, "$.goals[2].radius", "at least 0.001 m")) << all(d);
   EXPECT_TRUE(has(d, "$.landmarks[4].motion.speed", "> 0")) << all(d);
   EXPECT_TRUE(has(d, "$.landmarks[4].motion.path", "at least one point")) << all(d);
   EXPECT_TRUE(has(d, "$.landmarks[5].motion.duration_s", "> 0")) << all(d);
