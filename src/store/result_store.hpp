@@ -138,7 +138,7 @@ class ResultStore {
   void for_each_episode(const std::function<void(const TaskRecord& task, const EpisodeRow&)>& fn) const;
   std::vector<TaskRecord> tasks(TaskRead what = {.episodes = false, .traces = false}) const;
   std::optional<TaskRecord> task(const std::string& task_id, TaskRead what = {}) const;
-  // Stored trace samples (float32 precision: for drawing, not recomputation).
+  // Stored trace samples (float64; float32 in older files).
   std::optional<std::vector<TracePoint>> trace(const std::string& task_id, int repetition) const;
   std::vector<std::pair<std::string, int>> trace_index() const;  // (task_id, repetition) with traces, sorted
 
