@@ -30,10 +30,12 @@ namespace fs = std::filesystem;
 
 const std::string kEnvName = "../../escape <b>&amp;\"name\", 'x'/..";
 const std::string kObstacle = "</svg><script>alert(\"obstacle\")</script>";
-const std::string kLandmark = "<img src=x onerror=alert(1)>";
+// Landmark, start and goal ids are words of the commands grammar (no ; : , +
+// or space: world::validate); the rest of their hostility stays.
+const std::string kLandmark = "<img/src=x/onerror=alert(1)>";
 const std::string kLabel = "Line one\nline two </script><script>alert(2)</script> & \"q\", 'x'";
-const std::string kStart = "../../start;\"x\",y <i>";
-const std::string kGoal = "'); DROP TABLE tasks; --";
+const std::string kStart = "../../start\"x\"'y<i>";
+const std::string kGoal = "')/**/OR/**/'1'='1'--DROP/**/TABLE/**/tasks";
 const std::string kEnvDescription = "</p><script>alert(3)</script> & more";
 const std::string kExpDescription = "]]></title><script>alert(4)</script>";
 

@@ -212,8 +212,8 @@ TEST(Validate, StartWithNoRoomForTheRobot) {
 TEST(Validate, NegativeOrZeroGoalRadius) {
   const auto r = validate({"bad/bad_radius.yaml"});
   expect_invalid(r, 2);
-  expect_problem(r, "bad/bad_radius.yaml:9:13: $.goals[0].radius: ", {"must be > 0", "got 0"});
-  expect_problem(r, "bad/bad_radius.yaml:12:13: $.goals[1].radius: ", {"must be > 0", "got -0.5"});
+  expect_problem(r, "bad/bad_radius.yaml:9:13: $.goals[0].radius: ", {"must be at least 0.001 m", "got 0"});
+  expect_problem(r, "bad/bad_radius.yaml:12:13: $.goals[1].radius: ", {"must be at least 0.001 m", "got -0.5"});
 }
 
 TEST(Validate, SeveralProblemsAreAllReportedInFileOrder) {
