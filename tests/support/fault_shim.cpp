@@ -162,9 +162,10 @@ int rmdir(const char* p) {
   return f(p);
 }
 
+// The mode argument exists only with O_CREAT or O_TMPFILE (which includes O_DIRECTORY's bit).
 #define DEIXIS_OPEN_MODE(flags)        \
   mode_t mode = 0;                     \
-  if ((flags) & (O_CREAT | O_TMPFILE)) { \
+  if (((flags) & O_CREAT) || ((flags) & O_TMPFILE) == O_TMPFILE) { \
     va_list ap;                        \
     va_start(ap, flags);               \
     mode = va_arg(ap, mode_t);         \
