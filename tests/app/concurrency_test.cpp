@@ -66,10 +66,10 @@ void wait_until(Moment m, const std::string& db, pid_t first) {
     switch (m) {
       case Moment::together: return;
       case Moment::first_task_stored:
-        if (stored_tasks(db) >= 1 || exited(first)) return;
+        if (exited(first) || stored_tasks(db) >= 1) return;
         break;
       case Moment::half_stored:
-        if (stored_tasks(db) >= kSmokeTasks / 2 || exited(first)) return;
+        if (exited(first) || stored_tasks(db) >= kSmokeTasks / 2) return;
         break;
       case Moment::first_finished:
         if (exited(first)) return;
@@ -140,8 +140,13 @@ class Concurrency : public ::testing::Test {
     }
     ASSERT_FALSE(wrote.empty()) << "every run was refused";
     std::cout << "[ " << name << ": " << wrote.size() << " of " << runs.size() << " runs ended well, the others were refused ]\n";
-    // Nothing beside the database (no lock file, no temporary), before this test reads it.
-    EXPECT_EQ(test::folder_listing(folder), std::vector<std::string>{"shared.db"});
+    // Nothing beside the database (no lock file, no temporary). This test's
+    // own probes are readers, which may leave an empty -wal and a -shm when
+    // one opened the file just after the last writer closed it.
+    for (const auto& f : test::folder_listing(folder)) {
+      if (f == "shared.db" || f == "shared.db-shm") continue;
+      EXPECT_TRUE(f == "shared.db-wal" && fs::file_size(folder + "/" + f) == 0) << f << " left beside the database";
+    }
     const auto s = store::ResultStore::open_read_only(db, /*verify=*/true);
     const auto sum = s.summary();
     EXPECT_EQ(sum.tasks, kSmokeTasks);
