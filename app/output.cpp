@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "common/leftovers.hpp"
+#include "deixis/common/leftovers.hpp"
 
 namespace deixis::app {
 

@@ -1,4 +1,4 @@
-#include "common/leftovers.hpp"
+#include "deixis/common/leftovers.hpp"
 
 #include <signal.h>
 #include <unistd.h>

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "store/merge.hpp"
-#include "store/result_store.hpp"
+#include "deixis/store/merge.hpp"
+#include "deixis/store/result_store.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {
