@@ -75,3 +75,13 @@ deixis_layering_probe(suite_unlinked_module "deixis_plan;deixis_test_support;dei
 deixis_layering_probe(public_header "deixis_store;deixis_test_fixtures" "")
 add_test(NAME layering.includes COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.cmake)
 set_tests_properties(layering.includes PROPERTIES LABELS layering)
+
+# The crash-consistency tests run the real binary under this LD_PRELOAD shim,
+# which kills it at its N-th file-system write (tests/support/fault_shim.cpp).
+add_library(deixis_fault_shim MODULE ${CMAKE_CURRENT_SOURCE_DIR}/support/fault_shim.cpp)
+target_link_libraries(deixis_fault_shim PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(deixis_fault_shim PROPERTIES PREFIX "")
+if(TARGET app_test)
+  add_dependencies(app_test deixis_fault_shim)
+  target_compile_definitions(app_test PRIVATE DEIXIS_FAULT_SHIM="$<TARGET_FILE:deixis_fault_shim>")
+endif()
