@@ -70,7 +70,20 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
       const Sector& e = sec[(first + k) % scan.count];
       if (e.r >= ring.config().max_range) continue;
       const double d = arc_distance(a, e.lo, e.hi);
-      if (d >= kPi / 2 || e.r * std::sin(d) >= hw) continue;
+      if (d >= kPi / 2) continue;
+      if (d == 0) {  // inside the arc: sin 0 and cos 0 are exact
+        if (0.0 >= hw) continue;
+        f = std::min(f, e.r);
+        continue;
+      }
+      // sin and cos only when the answer needs them: sin d >= d - d^3/6 and
+      // cos d >= 1 - d^2/2 (1e-12 to spare for rounding; libm is within an
+      // ulp) decide most echoes, the way the exact test would: f is the same
+      // bit for bit.
+      const double d2 = d * d;
+      if (e.r * (d - d2 * d / 6) * (1 - 1e-12) >= hw) continue;  // e.r sin d >= hw: not in the corridor
+      if (e.r * (1 - 0.5 * d2) * (1 - 1e-12) > f) continue;      // e.r cos d > f: f stays either way
+      if (e.r * std::sin(d) >= hw) continue;
       f = std::min(f, e.r * std::cos(d));
     }
     return f;
