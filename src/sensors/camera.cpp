@@ -13,11 +13,16 @@ bool landmark_in_sight(const world::World& w, const world::Landmark& l, world::V
   return w.line_of_sight(from, pos);
 }
 
+double focal_px(const robot::Camera& cam) { return (cam.pixels / 2.0) / std::tan(cam.fov / 2); }
+
 ImageObservation observe(const robot::Camera& cam, const CameraPose& pose, world::Vec2 target, Rng* rng) {
+  return observe(cam, focal_px(cam), pose, target, rng);
+}
+
+ImageObservation observe(const robot::Camera& cam, double f, const CameraPose& pose, world::Vec2 target, Rng* rng) {
   const double true_off = wrap_pi(std::atan2(target.y() - pose.y, target.x() - pose.x) - pose.axis);
   const double half = cam.fov / 2;
   if (std::abs(true_off) > half) return {};
-  const double f = (cam.pixels / 2.0) / std::tan(half);  // focal length in pixels
   double u = f * std::tan(true_off);
   if (rng) u += rng->normal(cam.pixel_noise);
   // Pixel centres at integers; the image spans [-pixels/2, pixels/2].

@@ -26,5 +26,8 @@ bool landmark_in_sight(const world::World& w, const world::Landmark& l, world::V
 
 // Observes a point target already known to be in sight. rng == nullptr: noise off.
 ImageObservation observe(const robot::Camera& cam, const CameraPose& pose, world::Vec2 target, Rng* rng);
+// The same with the focal length (pixels) given: focal_px(cam), computed once by the caller.
+ImageObservation observe(const robot::Camera& cam, double focal, const CameraPose& pose, world::Vec2 target, Rng* rng);
+double focal_px(const robot::Camera& cam);
 
 }  // namespace deixis::sensors

@@ -36,7 +36,7 @@ RobotState start_state(const world::Start& s) {
 
 Simulator::Simulator(const world::World& w, const robot::RobotProfile& p, const primitives::Catalog& c,
                      Sensing sensing)
-    : world_(w), profile_(p), catalog_(c), ring_(p.sonar), sensing_(sensing) {}
+    : world_(w), profile_(p), catalog_(c), ring_(p.sonar), sensing_(sensing), focal_px_(sensors::focal_px(p.camera)) {}
 
 void Simulator::check(const Command& c) const {
   const auto* e = catalog_.find(c.primitive);
@@ -80,10 +80,11 @@ sensors::ImageObservation look(const Simulator& sim, const std::vector<const wor
                                const sensors::CameraPose& cam, double t, Rng* rng) {
   const world::Vec2 from(cam.x, cam.y);
   if (!sim.in_sight(ls, from, t)) return {};
-  if (ls.size() == 1) return sensors::observe(sim.profile().camera, cam, world::landmark_position(*ls[0], t), rng);
+  const double f = sim.focal_px();
+  if (ls.size() == 1) return sensors::observe(sim.profile().camera, f, cam, world::landmark_position(*ls[0], t), rng);
   double sum = 0;
   for (const auto* l : ls) {
-    const auto o = sensors::observe(sim.profile().camera, cam, world::landmark_position(*l, t), rng);
+    const auto o = sensors::observe(sim.profile().camera, f, cam, world::landmark_position(*l, t), rng);
     if (!o.seen) return {};
     sum += o.offset;
   }

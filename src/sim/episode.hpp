@@ -106,6 +106,7 @@ class Simulator {
   const robot::RobotProfile& profile() const { return profile_; }
   const primitives::Catalog& catalog() const { return catalog_; }
   const sensors::SonarRing& sonar() const { return ring_; }
+  double focal_px() const { return focal_px_; }  // the cameras' focal length in pixels, computed once
 
   // True target point of a command at time t (midpoint for two landmarks).
   world::Vec2 target_point(const std::vector<const world::Landmark*>& ls, double t) const;
@@ -118,6 +119,7 @@ class Simulator {
   const primitives::Catalog& catalog_;
   sensors::SonarRing ring_;
   Sensing sensing_;
+  double focal_px_;
 };
 
 }  // namespace deixis::sim
