@@ -24,6 +24,7 @@
 #include "run/runner.hpp"
 #include "load/robot_file.hpp"
 #include "load/primitives_file.hpp"
+#include "plan/planner.hpp"
 #include "sensors/camera.hpp"
 #include "sensors/sonar.hpp"
 #include "sim/episode.hpp"
@@ -227,6 +228,7 @@ BenchResult run_bench(const BenchOptions& opt) {
     run::Executor ex(spec, points);
     ex.expect(tasks);
     double plan_steps = 0, exec_steps = 0, plan_wall = 0, misses = 0;
+    const std::uint64_t simulated0 = plan::simulated_steps();
     for (const auto& t : tasks) {
       const auto rec = ex.run(t);
       plan_steps += static_cast<double>(rec.plan.sim_steps);
@@ -234,10 +236,14 @@ BenchResult run_bench(const BenchOptions& opt) {
       plan_wall += rec.plan.plan_wall_s;
       for (const auto& e : rec.episodes) exec_steps += static_cast<double>(e.steps);
     }
+    const double simulated = static_cast<double>(plan::simulated_steps() - simulated0);
     const double n = static_cast<double>(std::max<std::size_t>(tasks.size(), 1));
-    out.values["plan_steps_per_task_catalog"] = plan_steps / n;
+    // The work: steps the planner simulated (edge-cache misses, validation
+    // runs). The budget's accounting (cached edges counted too) apart.
+    out.values["plan_steps_per_task_catalog"] = simulated / n;
+    out.values["plan_steps_counted_per_task_catalog"] = plan_steps / n;
     out.values["exec_steps_per_task_catalog"] = exec_steps / n;
-    out.values["plan_over_exec_steps_catalog"] = exec_steps > 0 ? plan_steps / exec_steps : 0;
+    out.values["plan_over_exec_steps_catalog"] = exec_steps > 0 ? simulated / exec_steps : 0;
     out.values["plan_wall_s_catalog"] = plan_wall;
     out.values["plan_edges_simulated_per_task_catalog"] = misses / n;
   }

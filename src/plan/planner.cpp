@@ -1,6 +1,7 @@
 #include "plan/planner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -29,6 +30,8 @@ const char* to_string(Status s) {
 }
 
 namespace {
+
+std::atomic<std::uint64_t> g_simulated_steps{0};  // relaxed: a statistic, never a result
 
 // max_commands: auto. A command moves the robot at most about a tracking
 // range; in real rooms (detours, landmarks off the route) about half of one,
@@ -102,6 +105,8 @@ bool better(const Candidate& a, const Candidate& b) {
 
 }  // namespace
 
+std::uint64_t simulated_steps() { return g_simulated_steps.load(std::memory_order_relaxed); }
+
 Planner::Planner(const sim::Simulator& sim, const geo::FreeSpace& fs, Bounds b, EdgeCache* cache, PlanMemo* memo)
     : sim_(sim), fs_(fs), bounds_(b), cache_(cache), memo_(memo) {
   if (!memo_) {
@@ -169,6 +174,7 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
     v.nominal_path_length_m = n.path_length_m;
     v.nominal_time_s = n.sim_time_s;
     if (!bounds_.validate_noise) {
+      g_simulated_steps.fetch_add(v.steps, std::memory_order_relaxed);
       v.runs = 1;
       v.successes = v.nominal_reached ? 1 : 0;
       v.lower = v.successes;  // deterministic: no uncertainty
@@ -184,7 +190,10 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
         needed = s;
         break;
       }
-    if (!v.nominal_reached) return v;  // not a plan: nothing to judge
+    if (!v.nominal_reached) {  // not a plan: nothing to judge
+      g_simulated_steps.fetch_add(v.steps, std::memory_order_relaxed);
+      return v;
+    }
     for (int k = 0; k < N; ++k) {
       // Decided either way: stop. (A threshold no N runs can meet runs them
       // all: the lower bound still ranks the candidates.)
@@ -203,6 +212,7 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
     }
     v.lower = v.runs > 0 ? wilson(v.successes, v.runs).lo : 0.0;
     v.accepted = v.successes >= needed;
+    g_simulated_steps.fetch_add(v.steps, std::memory_order_relaxed);
     return v;
   });
   return out;
@@ -287,6 +297,7 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     auto simulate = [&] {
       sim::RobotState s = from;
       const auto r = sim_.run_command(s, c, nullptr, nullptr, 0);
+      g_simulated_steps.fetch_add(r.steps, std::memory_order_relaxed);
       return EdgeCache::Edge{r.outcome, s, r.path_length, r.duration, r.min_clearance, r.steps};
     };
     const bool hit = cache_ ? cache_->get_or_compute(state_key(from) + "|" + sim::to_string(c), e, simulate)

@@ -158,6 +158,12 @@ class Planner {
   std::unique_ptr<PlanMemo> own_memo_;  // when none is given: subsets and validations memoized per planner
 };
 
+// Control steps the planners of this process actually simulated (edges
+// computed, not taken from a cache, and validation runs computed, not
+// memoized): the planning work, for benchmarks. The plans' own sim_steps
+// count cached edges too, so that a budget does not depend on other tasks.
+std::uint64_t simulated_steps();
+
 // The reference free space of an environment for a disc of `radius` (m).
 geo::FreeSpace build_free_space(const world::Environment& env, double radius);
 
