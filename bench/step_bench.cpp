@@ -1,8 +1,9 @@
 // The simulation's hot path: one full control step (2 camera images with
 // sight tests, a 24-sonar scan, tracker, primitive, mediator, 10 joint
 // sub-steps, swept-disc collision), a whole episode per step, and the two
-// sensor queries alone, on the living room (~150 walls) and the warehouse
-// hall (~2,000 walls). States are taken along a real episode of each.
+// sensor queries alone, on the living room (~150 walls), the warehouse
+// hall (~2,000 walls) and, for the step and the scan, the office suite.
+// States are taken along a real episode of each.
 //
 // A step is timed through Simulator::run_command with a budget of one step
 // from a recorded state, so it includes the command's small setup (landmark
@@ -35,6 +36,7 @@ struct Route {
 };
 const Route kLivingRoom{"living_room", "door", "tv_screen"};
 const Route kHall{"warehouse_hall", "office_door", "dock_1_sign"};
+const Route kOffice{"office_suite", "entrance", "corridor_sign"};  // a real room: ~38 walls in sonar range
 
 struct Setup {
   std::unique_ptr<world::World> world;
@@ -103,6 +105,7 @@ void BM_ControlStep(benchmark::State& state, Route route) {
 }
 BENCHMARK_CAPTURE(BM_ControlStep, living_room, kLivingRoom);
 BENCHMARK_CAPTURE(BM_ControlStep, warehouse_hall, kHall);
+BENCHMARK_CAPTURE(BM_ControlStep, office_suite, kOffice);
 
 // A whole noisy episode; "per_step" is its time divided by its control steps.
 void BM_Episode(benchmark::State& state, Route route) {
@@ -141,6 +144,7 @@ void BM_SonarScan(benchmark::State& state, Route route, robot::SonarModel model,
 BENCHMARK_CAPTURE(BM_SonarScan, living_room_exact, kLivingRoom, robot::SonarModel::exact, 0);
 BENCHMARK_CAPTURE(BM_SonarScan, living_room_corners, kLivingRoom, robot::SonarModel::corners, 0);
 BENCHMARK_CAPTURE(BM_SonarScan, warehouse_hall_exact, kHall, robot::SonarModel::exact, 0);
+BENCHMARK_CAPTURE(BM_SonarScan, office_suite_exact, kOffice, robot::SonarModel::exact, 0);
 BENCHMARK_CAPTURE(BM_SonarScan, warehouse_hall_corners, kHall, robot::SonarModel::corners, 0);
 BENCHMARK_CAPTURE(BM_SonarScan, warehouse_hall_spread_exact, kHall, robot::SonarModel::exact, 1);
 BENCHMARK_CAPTURE(BM_SonarScan, warehouse_hall_spread_corners, kHall, robot::SonarModel::corners, 1);
