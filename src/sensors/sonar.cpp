@@ -119,17 +119,6 @@ SonarRing::SonarRing(const robot::Sonar& cfg) : cfg_(cfg) {
     const int ke = cell_of(pseudo_angle(edge_ux_[b], edge_uy_[b]));
     for (int d = -1; d <= 1; ++d) bin_fast_[(ke + d + kLut) % kLut] = kNearEdge;
   }
-  // Tables of the pair walk (add_walls): edge b + i and bin b + i without a
-  // modulo for i up to 4 past the last bin, and each bin's end edge.
-  for (int i = 0; i < nb + 5; ++i) {
-    edge2_ux_.push_back(edge_ux_[i % nb]);
-    edge2_uy_.push_back(edge_uy_[i % nb]);
-    bin2_next_.push_back(i % nb);
-  }
-  for (int b = 0; b < nb; ++b) {
-    next_ux_.push_back(edge_ux_[(b + 1) % nb]);
-    next_uy_.push_back(edge_uy_[(b + 1) % nb]);
-  }
   // The bins each sensor covers (the inverse of bin_sensors_), for finish().
   std::vector<std::vector<int>> bins_of(n);
   for (int b = 0; b < nb; ++b)
@@ -226,107 +215,48 @@ void SonarRing::add_walls(const double* wax, const double* way, const double* wb
     in_range[m] = j;
     m += !(Near2[j] >= R2);
   }
-  // Phase 2, the walls in range: the bins each spans, as (wall, bin) pairs.
-  // A wall's walk goes counter-clockwise from A's bin and stops at the first
-  // edge with B before it (cross < 0); the first four edges are tested at
-  // once, so most walls get their bins without a branch per bin.
-  constexpr int kMaxPairs = 4 * kChunk;
-  alignas(64) int Pj[kMaxPairs], Pb[kMaxPairs];
-  alignas(64) std::uint8_t Pfirst[kMaxPairs], Plast[kMaxPairs];
-  int np = 0;
+  // Phase 2, the walls in range: walk the bins each spans.
   for (int q = 0; q < m; ++q) {
     const int j = in_range[q];
-    const double ax = Ax[j], ay = Ay[j], bx = Bx[j], by = By[j];
+    const double near2 = Near2[j];
+    const double ax = Ax[j], ay = Ay[j], bx = Bx[j], by = By[j], tf = Tf[j];
     if (!(Area[j] > 0)) {  // radial wall, or the robot on its line: clip bin by bin
       add_wall_clipped(ax, ay, bx, by, bin2);
       continue;
     }
+    const double dx = bx - ax, dy = by - ay;
     int b = bin_fast_[Cell[j]];
     if (b == kNearEdge) b = bin_near_edge(ax, ay, Cell[j]);
     // A on the bin's start edge also touches the bin before (cones are closed).
     if (geo::cross(edge_ux_[b], edge_uy_[b], ax, ay) == 0) b = b == 0 ? nb - 1 : b - 1;
-    // Edges b+1.. (the doubled tables spare the modulo): how many the wall crosses.
-    const bool s0 = !(geo::cross(edge2_ux_[b + 1], edge2_uy_[b + 1], bx, by) < 0);
-    const bool s1 = s0 & !(geo::cross(edge2_ux_[b + 2], edge2_uy_[b + 2], bx, by) < 0);
-    const bool s2 = s1 & !(geo::cross(edge2_ux_[b + 3], edge2_uy_[b + 3], bx, by) < 0);
-    const bool s3 = s2 & !(geo::cross(edge2_ux_[b + 4], edge2_uy_[b + 4], bx, by) < 0);
-    const int k = int(s0) + int(s1) + int(s2) + int(s3);
-    if (s3 || k >= nb) {  // a wide wall (near the robot), or a ring of few bins: edge by edge
-      walk_wall(ax, ay, bx, by, Tf[j], Near2[j], b, bin2);
-      continue;
+    // Walk the bins from A's counter-clockwise until the one holding B. Along
+    // the wall the distance is convex, so away from the foot a bin's nearest
+    // point is where the wall enters or leaves it.
+    double t_in = 0, r2_in = ax * ax + ay * ay;
+    for (int guard = 0; guard < nb; ++guard) {
+      const int e = b + 1 == nb ? 0 : b + 1;
+      const double ux = edge_ux_[e], uy = edge_uy_[e];
+      const bool last = geo::cross(ux, uy, bx, by) < 0;  // B before the next edge
+      double t_out, r2_out;
+      if (last) {
+        t_out = 1;
+        r2_out = bx * bx + by * by;
+      } else {
+        // Where the wall crosses edge e; kept on the wall and past t_in, so a
+        // wall lying along the edge (0 / 0 here: NaN) still gives one of its own points.
+        const double t = -geo::cross(ux, uy, ax, ay) / geo::cross(ux, uy, dx, dy);
+        t_out = t >= t_in ? std::min(t, 1.0) : t_in;
+        const double px = ax + t_out * dx, py = ay + t_out * dy;
+        r2_out = px * px + py * py;
+      }
+      // The bin holding the foot of the perpendicular gets the wall's nearest point.
+      const double v = tf >= t_in && tf <= t_out ? near2 : std::min(r2_in, r2_out);
+      if (v < bin2[b]) bin2[b] = v;
+      if (last) break;
+      t_in = t_out;
+      r2_in = r2_out;
+      b = e;
     }
-    // Its k + 1 bins: four pairs written whatever k is, k + 1 of them kept.
-    for (int i = 0; i < 4; ++i) {
-      Pj[np + i] = j;
-      Pb[np + i] = bin2_next_[b + i];
-      Pfirst[np + i] = i == 0;
-      Plast[np + i] = i == k;
-    }
-    np += k + 1;
-  }
-  add_pairs(Ax, Ay, Bx, By, Tf, Near2, Pj, Pb, Pfirst, Plast, np, bin2);
-}
-
-void SonarRing::walk_wall(double ax, double ay, double bx, double by, double tf, double near2, int b,
-                          double* bin2) const {
-  // Walk the bins from A's counter-clockwise until the one holding B.
-  const int nb = static_cast<int>(edge_ux_.size());
-  const double dx = bx - ax, dy = by - ay;
-  double t_in = 0, r2_in = ax * ax + ay * ay;
-  for (int guard = 0; guard < nb; ++guard) {
-    const int e = b + 1 == nb ? 0 : b + 1;
-    const double ux = edge_ux_[e], uy = edge_uy_[e];
-    const bool last = geo::cross(ux, uy, bx, by) < 0;  // B before the next edge
-    double t_out, r2_out;
-    if (last) {
-      t_out = 1;
-      r2_out = bx * bx + by * by;
-    } else {
-      const double t = -geo::cross(ux, uy, ax, ay) / geo::cross(ux, uy, dx, dy);
-      t_out = t >= t_in ? std::min(t, 1.0) : t_in;
-      const double px = ax + t_out * dx, py = ay + t_out * dy;
-      r2_out = px * px + py * py;
-    }
-    const double v = tf >= t_in && tf <= t_out ? near2 : std::min(r2_in, r2_out);
-    if (v < bin2[b]) bin2[b] = v;
-    if (last) break;
-    t_in = t_out;
-    r2_in = r2_out;
-    b = e;
-  }
-}
-
-void SonarRing::add_pairs(const double* Ax, const double* Ay, const double* Bx, const double* By, const double* Tf,
-                          const double* Near2, const int* Pj, const int* Pb, const std::uint8_t* Pfirst,
-                          const std::uint8_t* Plast, int np, double* bin2) const {
-  // One pass over the (wall, bin) pairs with selects only: each pair's edge
-  // crossing is independent of the last, so the divisions overlap instead of
-  // each stalling a bin's branch. The arithmetic is that of the walk it
-  // replaces, operation for operation: the same readings bit for bit. Along
-  // a wall the distance is convex, so away from the foot a bin's nearest
-  // point is where the wall enters or leaves it.
-  double t_in = 0, r2_in = 0;
-  for (int p = 0; p < np; ++p) {
-    const int j = Pj[p], b = Pb[p];
-    const bool first = Pfirst[p], last = Plast[p];
-    const double ax = Ax[j], ay = Ay[j], bx = Bx[j], by = By[j], tf = Tf[j];
-    const double dx = bx - ax, dy = by - ay;
-    t_in = first ? 0.0 : t_in;
-    r2_in = first ? ax * ax + ay * ay : r2_in;
-    // Where the wall crosses the bin's end edge; kept on the wall and past
-    // t_in, so a wall lying along the edge (0 / 0 here: NaN) still gives one
-    // of its own points. The last bin ends at B instead (its t is unused).
-    const double ux = next_ux_[b], uy = next_uy_[b];
-    const double t = -geo::cross(ux, uy, ax, ay) / geo::cross(ux, uy, dx, dy);
-    const double t_cut = t >= t_in ? std::min(t, 1.0) : t_in;
-    const double px = ax + t_cut * dx, py = ay + t_cut * dy;
-    const double t_out = last ? 1.0 : t_cut;
-    const double r2_out = last ? bx * bx + by * by : px * px + py * py;
-    // The bin holding the foot of the perpendicular gets the wall's nearest point.
-    const double v = tf >= t_in && tf <= t_out ? Near2[j] : std::min(r2_in, r2_out);
-    bin2[b] = v < bin2[b] ? v : bin2[b];
-    t_in = t_out;
-    r2_in = r2_out;
   }
 }
 

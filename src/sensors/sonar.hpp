@@ -63,13 +63,6 @@ class SonarRing {
   // n walls (world frame) into the per-bin nearest distances, robot at (x, y), heading cos c, sin s.
   void add_walls(const double* ax, const double* ay, const double* bx, const double* by, int n, double x, double y,
                  double c, double s, double* bin2) const;
-  // One wall (robot frame, counter-clockwise, its foot at tf and nearest
-  // distance squared near2) walked bin by bin from bin b.
-  void walk_wall(double ax, double ay, double bx, double by, double tf, double near2, int b, double* bin2) const;
-  // The (wall, bin) pairs add_walls listed: each bin's nearest point of each wall.
-  void add_pairs(const double* Ax, const double* Ay, const double* Bx, const double* By, const double* Tf,
-                 const double* Near2, const int* Pj, const int* Pb, const std::uint8_t* Pfirst,
-                 const std::uint8_t* Plast, int np, double* bin2) const;
   // Bin holding direction (px, py) of the robot frame (not the zero vector).
   int bin_of(double px, double py) const;
   // The same for a direction in a cell beside an edge (bin_fast_ says kNearEdge).
@@ -94,9 +87,6 @@ class SonarRing {
   std::vector<double> sensor_angle_;
   std::vector<double> edge_;              // bin start angles, sorted, in [0, 2pi); bins <= 90 deg
   std::vector<double> edge_ux_, edge_uy_; // unit vectors of the bin edges
-  std::vector<double> edge2_ux_, edge2_uy_;  // edge i % nb, for i < nb + 5
-  std::vector<int> bin2_next_;               // i % nb, for i < nb + 5
-  std::vector<double> next_ux_, next_uy_;    // each bin's end edge
   std::vector<int> bin_first_sensor_;     // sensors covering each bin: [first, first + n) circular
   std::vector<int> bin_sensor_count_;
   std::vector<int> bin_sensors_, bin_sensor_start_;  // the same, flattened: bin b's sensors [start[b], start[b+1])
