@@ -96,6 +96,28 @@ TEST(Planner, EdgeCacheIsSharedAndDoesNotChangeResults) {
   EXPECT_EQ(cold.commands, first.commands);
 }
 
+TEST(Planner, SimulatedStepsCountOnlyTheWorkDone) {
+  // plan::simulated_steps() is the work (bench's plan_steps_per_task_catalog):
+  // edges taken from the cache and memoized plans add nothing to it.
+  Fixture f("barrier.yaml");
+  plan::PlanMemo memo;
+  const plan::Planner p(f.sim, f.fs, {}, &f.cache, &memo);
+  const auto& start = *f.env.find_start("west");
+  const auto& goal = *f.env.find_goal("behind");
+  const auto s0 = plan::simulated_steps();
+  const auto first = p.plan(start, goal, *f.catalog.find_set("paper"));
+  const auto s1 = plan::simulated_steps();
+  EXPECT_GT(s1, s0);
+  p.plan(start, goal, *f.catalog.find_set("paper"));  // memoized
+  EXPECT_EQ(plan::simulated_steps(), s1);
+  // A fresh memo with the same edge cache: only the validation runs again.
+  plan::PlanMemo fresh;
+  const auto again = plan::Planner(f.sim, f.fs, {}, &f.cache, &fresh).plan(start, goal, *f.catalog.find_set("paper"));
+  EXPECT_EQ(again.commands, first.commands);
+  EXPECT_EQ(again.cache_misses, 0u);
+  EXPECT_LT(plan::simulated_steps() - s1, s1 - s0);
+}
+
 TEST(Planner, BoundsLimitTheSearch) {
   Fixture f("l_corridor.yaml");
   plan::Bounds b;
