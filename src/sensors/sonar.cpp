@@ -146,7 +146,9 @@ void SonarRing::sensors_within(double a, double half, int& first, int& n) const 
   const double h = half + 1e-9;
   const double lo = std::ceil((a - h) / spacing_), hi = std::floor((a + h) / spacing_);
   n = static_cast<int>(std::min<double>(N, std::max(0.0, hi - lo + 1)));
-  const int f = static_cast<int>(std::fmod(lo, N));
+  // lo is a whole number: its remainder by integer division is fmod's, exactly, without the libm call.
+  const int f = std::abs(lo) < 1e15 ? static_cast<int>(static_cast<long long>(lo) % N)
+                                    : static_cast<int>(std::fmod(lo, N));
   first = n > 0 ? (f < 0 ? f + N : f) : 0;
 }
 
