@@ -15,6 +15,11 @@ namespace {
 std::uint64_t u64(std::int64_t v) { return static_cast<std::uint64_t>(v); }
 int i32(std::int64_t v) { return static_cast<int>(v); }
 
+#define DEIXIS_EXECUTED_FAILURE "outcome IN ('missed_goal', 'collision', 'target_lost', 'stuck', 'timeout')"
+constexpr const char* kOldFailureX = "CASE WHEN " DEIXIS_EXECUTED_FAILURE " THEN final_x END";
+constexpr const char* kOldFailureY = "CASE WHEN " DEIXIS_EXECUTED_FAILURE " THEN final_y END";
+#undef DEIXIS_EXECUTED_FAILURE
+
 // The order is the table's column order (appending keeps older files readable).
 const TaskColumn kTaskColumns[] = {
     {"task_id", "TEXT PRIMARY KEY", 1, nullptr,
@@ -176,6 +181,23 @@ const EpisodeColumn kEpisodeColumns[] = {
     {"final_y", "REAL", 1, nullptr,  //
      [](Stmt& s, int i, const std::string&, const EpisodeRow& e) { s.bind(i, e.final_y); },
      [](const Stmt& s, int c, EpisodeRow& e) { e.final_y = s.real(c); }},
+    // Schema 3: structured failures. An older file's executed failure ended
+    // where it failed, so its failure point is its final position.
+    {"failed_command", "INTEGER NOT NULL DEFAULT -1", 3, "-1",
+     [](Stmt& s, int i, const std::string&, const EpisodeRow& e) { s.bind(i, e.failed_command); },
+     [](const Stmt& s, int c, EpisodeRow& e) { e.failed_command = i32(s.integer(c)); }},
+    {"failed_primitive", "TEXT NOT NULL DEFAULT ''", 3, "''",
+     [](Stmt& s, int i, const std::string&, const EpisodeRow& e) { s.bind(i, e.failed_primitive); },
+     [](const Stmt& s, int c, EpisodeRow& e) { e.failed_primitive = s.text(c); }},
+    {"failure_x", "REAL", 3, kOldFailureX,
+     [](Stmt& s, int i, const std::string&, const EpisodeRow& e) { s.bind(i, e.failure_x); },
+     [](const Stmt& s, int c, EpisodeRow& e) { e.failure_x = s.real(c); }},
+    {"failure_y", "REAL", 3, kOldFailureY,
+     [](Stmt& s, int i, const std::string&, const EpisodeRow& e) { s.bind(i, e.failure_y); },
+     [](const Stmt& s, int c, EpisodeRow& e) { e.failure_y = s.real(c); }},
+    {"goal_distance_m", "REAL", 3, "NULL",
+     [](Stmt& s, int i, const std::string&, const EpisodeRow& e) { s.bind(i, e.goal_distance_m); },
+     [](const Stmt& s, int c, EpisodeRow& e) { e.goal_distance_m = s.real(c); }},
 };
 
 template <class Col>

@@ -83,6 +83,11 @@ std::optional<std::string> result_difference(const TaskRecord& a, const TaskReco
     if ((d = integer(at + "steps", static_cast<long long>(e.steps), static_cast<long long>(f.steps)))) return d;
     if ((d = dbl(at + "final x", e.final_x, f.final_x))) return d;
     if ((d = dbl(at + "final y", e.final_y, f.final_y))) return d;
+    if ((d = integer(at + "failed command", e.failed_command, f.failed_command))) return d;
+    if ((d = str("failed primitive", e.failed_primitive, f.failed_primitive))) return at + *d;
+    if ((d = dbl(at + "failure x", e.failure_x, f.failure_x))) return d;
+    if ((d = dbl(at + "failure y", e.failure_y, f.failure_y))) return d;
+    if ((d = dbl(at + "goal distance", e.goal_distance_m, f.goal_distance_m))) return d;
   }
   return std::nullopt;
 }

@@ -3,6 +3,7 @@
 // read). Every episode row carries enough to reproduce it alone.
 // Units: m, s; angles never appear here.
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,6 +68,13 @@ struct EpisodeRow {
   double min_clearance_m = 0; // smallest gap between the robot disc and any wall
   std::uint64_t steps = 0;    // control periods simulated
   double final_x = 0, final_y = 0;  // m, world frame
+  // Schema 3: where an execution failed, and how far from the goal it ended.
+  // NaN is stored as NULL (an empty CSV cell).
+  int failed_command = -1;        // 0-based index of the command that failed (missed_goal: the last); -1 none
+  std::string failed_primitive;   // that command's primitive; "" none
+  double failure_x = std::numeric_limits<double>::quiet_NaN();  // m, where the robot was when it failed
+  double failure_y = std::numeric_limits<double>::quiet_NaN();
+  double goal_distance_m = std::numeric_limits<double>::quiet_NaN();  // m, final position to goal point (see docs)
 };
 
 // One stored trace sample (a bounded sample of episodes keep traces for the report).

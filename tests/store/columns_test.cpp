@@ -3,6 +3,7 @@
 // field survives the file; older and newer schemas are treated as documented.
 #include <sqlite3.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -160,6 +161,17 @@ TEST(StoreColumns, EveryTaskAndEpisodeFieldRoundTripsThroughTheFile) {
   EXPECT_EQ(f.steps, 33u);
   EXPECT_EQ(f.final_x, e.final_x);
   EXPECT_EQ(f.final_y, e.final_y);
+  // Schema 3: the structured failure, and undefined (NaN) as NULL and back.
+  const auto& g = back->episodes[2];
+  EXPECT_EQ(g.failed_command, 1);
+  EXPECT_EQ(g.failed_primitive, "go_between");
+  EXPECT_EQ(g.failure_x, t.episodes[2].failure_x);
+  EXPECT_EQ(g.failure_y, t.episodes[2].failure_y);
+  EXPECT_EQ(g.goal_distance_m, t.episodes[2].goal_distance_m);
+  EXPECT_EQ(back->episodes[0].failed_command, -1);
+  EXPECT_EQ(back->episodes[0].failed_primitive, "");
+  EXPECT_TRUE(std::isnan(back->episodes[0].failure_x));
+  EXPECT_EQ(back->episodes[0].goal_distance_m, 0.3);
   // merge carries every column too.
   const auto merged = dir + "/m.db";
   merge_databases(merged, {dir + "/r.db"});
@@ -256,6 +268,42 @@ TEST(StoreColumns, ANewerSchemaIsRefusedUntouched) {
   EXPECT_THROW(ResultStore::open(path, sample_meta()), NotADeixisDatabase);
   EXPECT_THROW(ResultStore::open_read_only(path), NotADeixisDatabase);
   EXPECT_EQ(test::read_file(path), before);
+}
+
+}  // namespace
+}  // namespace deixis::store
+
+namespace deixis::store {
+namespace {
+
+// A schema-2 file (before the structured failures), made from a new one: read
+// with defaults (an executed failure's final position as its failure point),
+// never written; merge copies it into schema 3.
+TEST(StoreColumns, ASchema2FileReadsFailuresAsDefaults) {
+  const auto dir = test::temp_dir("columns");
+  const std::string path = dir + "/v2.db";
+  const auto t = sample_task();  // repetition 2 is a collision
+  ResultStore::open(path, sample_meta()).write_tasks({t});
+  exec(path,
+       "PRAGMA journal_mode = DELETE; DROP VIEW episodes_full; "
+       "ALTER TABLE episodes DROP COLUMN failed_command; ALTER TABLE episodes DROP COLUMN failed_primitive; "
+       "ALTER TABLE episodes DROP COLUMN failure_x; ALTER TABLE episodes DROP COLUMN failure_y; "
+       "ALTER TABLE episodes DROP COLUMN goal_distance_m; PRAGMA user_version = 2; PRAGMA journal_mode = WAL;");
+  const std::string before = test::read_file(path);
+  EXPECT_THROW(ResultStore::open(path, sample_meta()), StoreError);
+  EXPECT_EQ(test::read_file(path), before);
+  const auto back = ResultStore::open_read_only(path, true).task(t.task_id);
+  ASSERT_TRUE(back);
+  ASSERT_EQ(back->episodes.size(), 3u);
+  EXPECT_EQ(back->episodes[2].failed_command, -1);
+  EXPECT_EQ(back->episodes[2].failed_primitive, "");
+  EXPECT_EQ(back->episodes[2].failure_x, t.episodes[2].final_x);
+  EXPECT_EQ(back->episodes[2].failure_y, t.episodes[2].final_y);
+  EXPECT_TRUE(std::isnan(back->episodes[2].goal_distance_m));
+  EXPECT_TRUE(std::isnan(back->episodes[0].failure_x));  // a success has no failure point
+  merge_databases(dir + "/v3.db", {path});
+  EXPECT_EQ(table_columns(dir + "/v3.db", "episodes").size(), detail::episode_columns().size());
+  EXPECT_EQ(ResultStore::open_read_only(dir + "/v3.db").task(t.task_id)->episodes[2].failure_x, t.episodes[2].final_x);
 }
 
 }  // namespace

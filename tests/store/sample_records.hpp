@@ -81,6 +81,13 @@ inline store::TaskRecord sample_task(const TaskSpec& s) {
     e.steps = 123 + static_cast<std::uint64_t>(r);
     e.final_x = 1.5 + r;
     e.final_y = -2.25;
+    e.goal_distance_m = e.success ? 0.3 : 2.5 + r;
+    if (!e.success) {  // schema 3: where it failed
+      e.failed_command = 1;
+      e.failed_primitive = "go_between";
+      e.failure_x = e.final_x;
+      e.failure_y = e.final_y;
+    }
     t.episodes.push_back(e);
   }
   return t;
