@@ -8,7 +8,7 @@ primitive_sets: [approach_only, paper, full]
 robot: crisman1993
 repetitions: 10
 seed: 1
-traces: 1            # repetitions per task that keep a trace for the report
+traces: failures     # per task: the first failed run of each outcome and one success keep a trace
 planner:
   max_commands: auto     # per pair, from its reference length and the tracking range (at least 6)
   # budgets per pair and set (defaults): max_expansions 6000, max_plan_steps 3000000;

@@ -27,6 +27,14 @@ struct EpisodeBudget {
   std::uint64_t max_steps = 200000;   // control periods per noisy execution
 };
 
+// Which repetitions of a task keep a trace (`traces:` in the experiment file).
+// Chosen by repetition order, never by scheduling, and never changing a result.
+enum class TraceMode {
+  first,     // the first `Spec::traces` repetitions (0: none)
+  failures,  // the first failing repetition of each outcome, and the first success
+  all,       // every repetition
+};
+
 struct Spec {
   std::string name;         // experiment name (safe as a file name)
   std::string description;
@@ -46,7 +54,8 @@ struct Spec {
   int repetitions = 10;       // noisy executions per task, >= 1
   std::uint64_t seed = 1;     // base seed of every task id and repetition seed
   plan::Bounds planner;
-  int traces = 1;             // repetitions per task (0..repetitions) that keep a trace
+  int traces = 1;             // TraceMode::first: repetitions per task (0..repetitions) that keep a trace
+  TraceMode trace_mode = TraceMode::first;
   EpisodeBudget episode;
 
   // Fixed overrides (file `params`, then --param), already applied above; kept for the record.

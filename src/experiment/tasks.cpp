@@ -121,7 +121,9 @@ std::string config_json(const Spec& spec) {
   j["name"] = spec.name;
   j["seed"] = spec.seed;
   j["repetitions"] = spec.repetitions;
-  j["traces"] = spec.traces;
+  // A count as before (older configs keep their hash); a policy by its name.
+  if (spec.trace_mode == TraceMode::first) j["traces"] = spec.traces;
+  else j["traces"] = spec.trace_mode == TraceMode::failures ? "failures" : "all";
   // Listing order does not change any task, so it does not change the config.
   auto& envs = j["environments"] = json::object();
   for (const auto& e : spec.environments) envs[e.name] = e.file_hash;

@@ -3,6 +3,7 @@
 #include <glob.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -294,12 +295,25 @@ void SpecReader::read_counts() {
   if (auto n = m.get("seed", false))
     if (auto v = int_in(ctx, *n, "$.seed", 0, 9000000000000000LL)) spec.seed = static_cast<std::uint64_t>(*v);
   spec.traces = std::min(1, spec.repetitions);
-  if (auto n = m.get("traces", false))
-    if (auto v = int_in(ctx, *n, "$.traces", 0, kMaxTraces)) {
+  if (auto n = m.get("traces", false)) {
+    const std::string word = n->IsScalar() ? n->Scalar() : "";
+    if (word == "failures" || word == "all") {
+      spec.trace_mode = word == "all" ? experiment::TraceMode::all : experiment::TraceMode::failures;
+      if (word == "all" && spec.repetitions > kMaxTraces)
+        ctx.error(*n, "$.traces", fmt::format("traces: all keeps {} traces per task, more than {}; give a number",
+                                              spec.repetitions, kMaxTraces));
+    } else if (word == "none") {
+      spec.traces = 0;
+    } else if (!word.empty() && !(std::isdigit(static_cast<unsigned char>(word[0])) || word[0] == '-')) {
+      ctx.error(*n, "$.traces",
+                fmt::format("expected a number of repetitions or failures, all, none, got '{}'{}", word,
+                            did_you_mean(word, {"failures", "all", "none"}, 4)));
+    } else if (auto v = int_in(ctx, *n, "$.traces", 0, kMaxTraces)) {
       if (*v > spec.repetitions)
         ctx.error(*n, "$.traces", fmt::format("traces ({}) cannot exceed repetitions ({})", *v, spec.repetitions));
       spec.traces = static_cast<int>(*v);
     }
+  }
   if (auto n = m.get("planner", false)) read_planner(ctx, *n, spec.planner);
   if (auto n = m.get("episode", false)) {
     MapReader p(ctx, *n, "$.episode");
@@ -499,6 +513,8 @@ std::vector<EnvEntry> SpecReader::read_environment_files() {
         return;
       } else if (has_glob_chars(*s)) {
         matches = glob_files(*s);
+        if (matches.empty() && !opt.base_dir.empty() && fs::path(*s).is_relative())
+          matches = glob_files((fs::path(opt.base_dir) / *s).string());
         if (matches.empty()) {
           ctx.error(item, ip, fmt::format("the glob '{}' matches no file (relative to {})", *s, fs::current_path().string()));
           return;
@@ -513,11 +529,15 @@ std::vector<EnvEntry> SpecReader::read_environment_files() {
         matches.push_back(f);
       } else {
         std::error_code ec;
-        if (!fs::is_regular_file(*s, ec)) {
+        std::string f = *s;
+        if (!fs::is_regular_file(f, ec) && !opt.base_dir.empty() && fs::path(f).is_relative() &&
+            fs::is_regular_file(fs::path(opt.base_dir) / f, ec))
+          f = (fs::path(opt.base_dir) / f).string();
+        if (!fs::is_regular_file(f, ec)) {
           ctx.error(item, ip, fmt::format("environment file '{}' does not exist", *s));
           return;
         }
-        matches.push_back(*s);
+        matches.push_back(f);
       }
       for (const auto& f : matches) {
         std::error_code ec;

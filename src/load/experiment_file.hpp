@@ -16,6 +16,10 @@ namespace deixis::load {
 struct ExperimentOptions {
   std::string catalog_dir = "catalog";            // primitives.yaml, robots/
   std::string environments_dir = "environments";  // where bare environment names live
+  // Where relative environment paths and globs are also looked for when they
+  // match nothing in the working folder ("": nowhere else), e.g. the checkout
+  // the catalog was found in, so `deixis run` works from any folder.
+  std::string base_dir;
   // Extra fixed overrides, applied after the file's `params`; their problems
   // are located at `params_origin` (the CLI: "--param").
   std::vector<std::pair<std::string, double>> params;

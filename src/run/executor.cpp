@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
 #include <cstdlib>
 #include <stdexcept>
 #include <thread>
@@ -188,14 +192,66 @@ store::EpisodeRow unplanned_row(const experiment::Task& t, const world::Start& s
   row.detail = plan.detail;
   row.final_x = start.at.x();
   row.final_y = start.at.y();
+  // It never moved: the distance to the goal is the reference's (undefined when unreachable).
+  if (std::isfinite(plan.reference_length_m) && plan.reference_length_m >= 0) row.goal_distance_m = plan.reference_length_m;
   return row;
 }
 
+// Disc-geodesic distance from where the robot stopped to the goal point, the
+// measure reference_length_m uses (Habitat's distance_to_goal). A disc that
+// stopped against a wall has no room by a hair: the straight line then.
+double goal_distance(const geo::FreeSpace& fs, world::Vec2 at, const world::Goal& goal) {
+  const auto path = geo::shortest_path(fs, at, goal.at);
+  if (path.reachable) return path.length_m;
+  if (path.status == geo::PathStatus::start_blocked) return (goal.at - at).norm();
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// The structured failure of an executed row (after its outcome and final pose are set).
+void set_failure(store::EpisodeRow& row, const sim::EpisodeResult& r, const std::vector<sim::Command>& cmds) {
+  if (row.success || cmds.empty()) return;
+  const int n = static_cast<int>(cmds.size());
+  // missed_goal: every command finished; the last one ended outside the goal.
+  const int i = r.outcome == sim::Outcome::missed_goal ? n - 1 : std::min(n - 1, r.commands_completed);
+  row.failed_command = i;
+  row.failed_primitive = cmds[static_cast<std::size_t>(i)].primitive;
+  row.failure_x = r.final_state.x;  // an execution stops where it fails
+  row.failure_y = r.final_state.y;
+}
+
+// Which repetitions keep their trace (experiment::TraceMode), decided in
+// repetition order from outcomes alone, so the choice never depends on scheduling.
+class TraceChooser {
+ public:
+  explicit TraceChooser(const experiment::Spec& spec) : spec_(spec) {}
+  // Whether repetition `rep` must be simulated with a trace at all.
+  bool record(int rep) const {
+    switch (spec_.trace_mode) {
+      case experiment::TraceMode::first: return rep < spec_.traces;
+      case experiment::TraceMode::failures: return !(have_success_ && outcomes_.size() == kFailureOutcomes);
+      case experiment::TraceMode::all: return true;
+    }
+    return false;
+  }
+  // Whether a recorded repetition with this outcome is kept.
+  bool keep(const std::string& outcome, bool success) {
+    if (spec_.trace_mode != experiment::TraceMode::failures) return true;
+    if (success) return !std::exchange(have_success_, true);
+    return outcomes_.insert(outcome).second;
+  }
+
+ private:
+  static constexpr std::size_t kFailureOutcomes = 5;  // missed_goal, collision, target_lost, stuck, timeout
+  const experiment::Spec& spec_;
+  bool have_success_ = false;
+  std::set<std::string> outcomes_;
+};
+
 // One execution of a found plan under noise, seeded by the pair and the
 // repetition (not the set); its trace, when kept, goes to rec.
-store::EpisodeRow run_repetition(const sim::Simulator& sim, const experiment::Spec& spec, const experiment::Task& t,
-                                 const world::Start& start, const world::Goal& goal, const plan::Plan& plan, int rep,
-                                 store::TaskRecord& rec) {
+store::EpisodeRow run_repetition(const sim::Simulator& sim, const geo::FreeSpace& fs, const experiment::Spec& spec,
+                                 const experiment::Task& t, const world::Start& start, const world::Goal& goal,
+                                 const plan::Plan& plan, int rep, TraceChooser& traces, store::TaskRecord& rec) {
   const int n = static_cast<int>(plan.commands.size());
   store::EpisodeRow row;
   row.repetition = rep;
@@ -204,7 +260,7 @@ store::EpisodeRow run_repetition(const sim::Simulator& sim, const experiment::Sp
   sim::Options opt;
   opt.noise = true;
   opt.seed = row.seed;
-  opt.trace = rep < spec.traces;
+  opt.trace = traces.record(rep);
   opt.max_steps = spec.episode.max_steps;
   opt.max_time = spec.episode.max_time_s;
   const auto r = sim.run(sim::start_state(start), plan.commands, opt, &goal);
@@ -221,7 +277,9 @@ store::EpisodeRow run_repetition(const sim::Simulator& sim, const experiment::Sp
   row.steps = r.steps;
   row.final_x = r.final_state.x;
   row.final_y = r.final_state.y;
-  if (opt.trace) rec.traces.emplace_back(rep, trace_points(r.trace));
+  set_failure(row, r, plan.commands);
+  row.goal_distance_m = goal_distance(fs, {r.final_state.x, r.final_state.y}, goal);
+  if (opt.trace && traces.keep(row.outcome, row.success)) rec.traces.emplace_back(rep, trace_points(r.trace));
   return row;
 }
 
@@ -258,9 +316,10 @@ store::TaskRecord Executor::run(const experiment::Task& t) {
     pi = plan_info(plan, env);
     pi.plan_wall_s = seconds_since(tp);
 
+    TraceChooser traces(spec_);
     for (int rep = 0; rep < spec_.repetitions; ++rep)
       rec.episodes.push_back(plan.status == plan::Status::found
-                                 ? run_repetition(*g.sim, spec_, t, *start, *goal, plan, rep, rec)
+                                 ? run_repetition(*g.sim, g.free_space, spec_, t, *start, *goal, plan, rep, traces, rec)
                                  : unplanned_row(t, *start, plan, rep));
     rec.status = store::TaskStatus::done;
   } catch (const std::exception& e) {
