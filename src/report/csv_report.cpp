@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <tuple>
 
@@ -44,6 +45,8 @@ PairSummary summarize(const store::TaskRecord& t) {
   p.n_commands = t.plan.n_commands;
   p.reference_length_m = t.plan.reference_length_m;
   p.plan = t.plan;
+  p.attempts = t.attempts;
+  p.wall_s = t.wall_s;
   std::map<std::string, int> outcomes;
   for (const auto& e : t.episodes) {
     ++p.repetitions;
@@ -55,29 +58,91 @@ PairSummary summarize(const store::TaskRecord& t) {
   return p;
 }
 
-std::string episodes_header() {
-  return csv_row({"experiment", "task_id", "environment", "env_hash", "start", "goal", "primitive_set",
-                  "sweep_point", "repetition", "seed", "success", "outcome", "detail", "task_status", "plan_status",
-                  "commands", "n_commands", "commands_issued", "commands_completed", "path_length_m",
-                  "reference_length_m", "spl", "sim_time_s", "min_clearance_m", "steps", "final_x", "final_y"});
+// A length that is -1 (unreachable, not searched) or NaN is undefined: empty.
+std::string length(double v) { return v < 0 ? std::string() : value(v); }
+std::string count_or_none(int v) { return v < 0 ? std::string() : std::to_string(v); }
+
+// Always quoted: a text column of digits (seeds use all 64 bits; read them as text).
+std::string quoted(const std::string& s) { return "\"" + s + "\""; }
+
+std::string join_fields(const std::vector<std::string>& encoded) {
+  std::string out;
+  for (std::size_t i = 0; i < encoded.size(); ++i) out += (i ? "," : "") + encoded[i];
+  return out + "\n";
 }
 
-void episode_rows(const store::TaskRecord& t, std::ostream& out) {
+// The sweep point's values as numbers, one field per swept path ("" where a
+// point does not set it, and for text that is not such an object).
+std::vector<std::string> sweep_fields(const std::string& point_json, const std::vector<std::string>& paths) {
+  std::vector<std::string> out(paths.size());
+  const auto j = nlohmann::json::parse(point_json, nullptr, false);
+  if (!j.is_object()) return out;
+  for (std::size_t i = 0; i < paths.size(); ++i)
+    if (auto it = j.find(paths[i]); it != j.end() && it->is_number()) out[i] = value(it->get<double>());
+  return out;
+}
+
+std::vector<std::string> episodes_columns(const std::vector<std::string>& sweep) {
+  // The first 27 columns are the original contract; schema-3 failures, then one per swept path.
+  std::vector<std::string> c{"experiment", "task_id", "environment", "env_hash", "start", "goal", "primitive_set",
+                             "sweep_point", "repetition", "seed", "success", "outcome", "detail", "task_status",
+                             "plan_status", "commands", "n_commands", "commands_issued", "commands_completed",
+                             "path_length_m", "reference_length_m", "spl", "sim_time_s", "min_clearance_m", "steps",
+                             "final_x", "final_y", "failed_command", "failed_primitive", "failure_x", "failure_y",
+                             "goal_distance_m"};
+  c.insert(c.end(), sweep.begin(), sweep.end());
+  return c;
+}
+
+std::string episodes_header(const std::vector<std::string>& sweep) { return csv_row(episodes_columns(sweep)); }
+
+void episode_rows(const store::TaskRecord& t, const std::vector<std::string>& sweep, std::ostream& out) {
   const auto& k = t.key;
   const std::string commands = commands_text(t.plan.commands);
-  for (const auto& e : t.episodes)
-    out << csv_row({k.experiment, t.task_id, k.environment, k.env_hash, k.start, k.goal, k.primitive_set,
-                    k.sweep_point, std::to_string(e.repetition), std::to_string(e.seed), e.success ? "1" : "0",
-                    e.outcome, e.detail, std::string(store::to_string(t.status)), t.plan.status, commands,
-                    std::to_string(t.plan.n_commands), std::to_string(e.commands_issued),
-                    std::to_string(e.commands_completed), value(e.path_length_m), value(e.reference_length_m),
-                    value(e.spl), value(e.sim_time_s), value(e.min_clearance_m), std::to_string(e.steps),
-                    value(e.final_x), value(e.final_y)});
+  const auto params = sweep_fields(k.sweep_point, sweep);
+  for (const auto& e : t.episodes) {
+    const bool ran = executed(e);
+    std::vector<std::string> f;
+    for (const auto& v : {k.experiment, t.task_id, k.environment, k.env_hash, k.start, k.goal, k.primitive_set,
+                          k.sweep_point, std::to_string(e.repetition)})
+      f.push_back(csv_field(v));
+    f.push_back(quoted(std::to_string(e.seed)));
+    for (const auto& v :
+         {std::string(e.success ? "1" : "0"), e.outcome, e.detail, std::string(store::to_string(t.status)),
+          t.plan.status, commands, std::to_string(t.plan.n_commands), std::to_string(e.commands_issued),
+          std::to_string(e.commands_completed), ran ? value(e.path_length_m) : "", length(e.reference_length_m),
+          value(e.spl), value(e.sim_time_s), ran ? value(e.min_clearance_m) : "", std::to_string(e.steps),
+          value(e.final_x), value(e.final_y), count_or_none(e.failed_command), e.failed_primitive,
+          value(e.failure_x), value(e.failure_y), value(e.goal_distance_m)})
+      f.push_back(csv_field(v));
+    for (const auto& v : params) f.push_back(v);
+    out << join_fields(f);
+  }
 }
 
 }  // namespace
 
 PairSummary pair_summary(const store::TaskRecord& t) { return summarize(t); }
+
+bool executed(const store::EpisodeRow& e) {
+  for (const char* o : {"reached", "missed_goal", "collision", "target_lost", "stuck", "timeout"})
+    if (e.outcome == o) return true;
+  return false;
+}
+
+std::vector<std::string> sweep_paths(const store::ResultStore& s) {
+  std::set<std::string> paths;
+  // The experiment's sweep: every path any point sets (the config lists the axes and variants).
+  s.for_each_task(
+      [&paths](const store::TaskRecord& t) {
+        const auto j = nlohmann::json::parse(t.key.sweep_point, nullptr, false);
+        if (j.is_object())
+          for (const auto& [k, v] : j.items())
+            if (v.is_number()) paths.insert(k);
+      },
+      {.episodes = false, .traces = false});
+  return {paths.begin(), paths.end()};
+}
 
 std::vector<PairSummary> pair_summaries(const store::ResultStore& s) {
   std::vector<PairSummary> out;
@@ -148,8 +213,9 @@ std::string coverage_text(const CoverageRow& r, int decimals, std::string_view d
 std::vector<CoverageRow> coverage_rows(const store::ResultStore& s) { return coverage_rows(pair_summaries(s)); }
 
 void write_episodes_csv(const store::ResultStore& s, std::ostream& out) {
-  out << episodes_header();
-  s.for_each_task([&out](const store::TaskRecord& t) { episode_rows(t, out); });
+  const auto sweep = sweep_paths(s);
+  out << episodes_header(sweep);
+  s.for_each_task([&](const store::TaskRecord& t) { episode_rows(t, sweep, out); });
 }
 
 std::string episodes_csv(const store::ResultStore& s) {
@@ -159,28 +225,43 @@ std::string episodes_csv(const store::ResultStore& s) {
 }
 
 std::string tasks_csv(const std::vector<PairSummary>& pairs) {
-  // The first 19 columns are the original contract; planning figures follow.
-  std::string out = csv_row({"experiment", "task_id", "environment", "env_hash", "start", "goal", "primitive_set",
-                             "sweep_point", "task_status", "error", "plan_status", "plan_detail", "commands",
-                             "n_commands", "words", "reference_length_m", "episodes", "successes", "successful",
-                             "success_lo", "success_hi", "nominal_path_length_m", "plan_budget",
-                             "plan_best_distance_m", "plan_max_commands", "plan_candidates", "plan_rollouts",
-                             "plan_rollout_steps", "plan_validation_runs", "plan_validation_successes",
-                             "plan_success_lb", "plan_accepted", "expansions", "sim_steps", "cache_hits",
-                             "cache_misses", "plan_wall_s"});
+  std::set<std::string> paths;
+  for (const auto& p : pairs) {
+    const auto j = nlohmann::json::parse(p.key.sweep_point, nullptr, false);
+    if (j.is_object())
+      for (const auto& [k, v] : j.items())
+        if (v.is_number()) paths.insert(k);
+  }
+  const std::vector<std::string> sweep(paths.begin(), paths.end());
+  // The first 19 columns are the original contract; planning figures follow,
+  // then the task's attempts and wall time, then one column per swept path.
+  std::vector<std::string> head{"experiment", "task_id", "environment", "env_hash", "start", "goal", "primitive_set",
+                                "sweep_point", "task_status", "error", "plan_status", "plan_detail", "commands",
+                                "n_commands", "words", "reference_length_m", "episodes", "successes", "successful",
+                                "success_lo", "success_hi", "nominal_path_length_m", "plan_budget",
+                                "plan_best_distance_m", "plan_max_commands", "plan_candidates", "plan_rollouts",
+                                "plan_rollout_steps", "plan_validation_runs", "plan_validation_successes",
+                                "plan_success_lb", "plan_accepted", "expansions", "sim_steps", "cache_hits",
+                                "cache_misses", "plan_wall_s", "attempts", "wall_s"};
+  head.insert(head.end(), sweep.begin(), sweep.end());
+  std::string out = csv_row(head);
   for (const auto& p : pairs) {
     const auto& k = p.key;
     const auto& q = p.plan;
     const Interval ci = p.success_ci();
-    out += csv_row({k.experiment, p.task_id, k.environment, k.env_hash, k.start, k.goal, k.primitive_set,
-                    k.sweep_point, p.task_status, p.error, p.plan_status, p.plan_detail, p.commands,
-                    std::to_string(p.n_commands), p.words, value(p.reference_length_m), std::to_string(p.repetitions),
-                    std::to_string(p.successes), p.successful() ? "1" : "0", value(ci.lo), value(ci.hi),
-                    value(q.nominal_path_length_m), q.budget, value(q.best_distance_m), std::to_string(q.max_commands),
-                    std::to_string(q.candidates), std::to_string(q.rollouts), std::to_string(q.rollout_steps),
-                    std::to_string(q.validation_runs), std::to_string(q.validation_successes), value(q.success_lb),
-                    q.accepted ? "1" : "0", std::to_string(q.expansions), std::to_string(q.sim_steps),
-                    std::to_string(q.cache_hits), std::to_string(q.cache_misses), value(q.plan_wall_s)});
+    std::vector<std::string> row{
+        k.experiment, p.task_id, k.environment, k.env_hash, k.start, k.goal, k.primitive_set, k.sweep_point,
+        p.task_status, p.error, p.plan_status, p.plan_detail, p.commands, std::to_string(p.n_commands), p.words,
+        length(p.reference_length_m), std::to_string(p.repetitions), std::to_string(p.successes),
+        p.successful() ? "1" : "0", value(ci.lo), value(ci.hi),
+        p.planned() ? value(q.nominal_path_length_m) : "", q.budget, length(q.best_distance_m),
+        std::to_string(q.max_commands), std::to_string(q.candidates), std::to_string(q.rollouts),
+        std::to_string(q.rollout_steps), std::to_string(q.validation_runs), std::to_string(q.validation_successes),
+        q.success_lb < 0 ? "" : value(q.success_lb), q.accepted ? "1" : "0", std::to_string(q.expansions),
+        std::to_string(q.sim_steps), std::to_string(q.cache_hits), std::to_string(q.cache_misses),
+        value(q.plan_wall_s), std::to_string(p.attempts), value(p.wall_s)};
+    for (auto& v : sweep_fields(k.sweep_point, sweep)) row.push_back(std::move(v));
+    out += csv_row(row);
   }
   return out;
 }
@@ -208,13 +289,14 @@ std::string coverage_csv(const std::vector<CoverageRow>& rows) {
 }
 
 std::vector<std::pair<std::string, std::string>> csv_files(const store::ResultStore& s) {
-  // One pass, one read transaction: the three files describe the same snapshot
-  // even while a sweep is still writing.
+  // One read transaction per pass; the sweep's paths first (a sweep writes
+  // every point's tasks, so a concurrent writer adds no new path in between).
+  const auto sweep = sweep_paths(s);
   std::ostringstream episodes;
-  episodes << episodes_header();
+  episodes << episodes_header(sweep);
   std::vector<PairSummary> pairs;
   s.for_each_task([&](const store::TaskRecord& t) {
-    episode_rows(t, episodes);
+    episode_rows(t, sweep, episodes);
     pairs.push_back(summarize(t));
   });
   return {{"episodes.csv", episodes.str()},

@@ -34,6 +34,8 @@ struct PairSummary {
   double spl_sum = 0;       // sum of SPL over its episodes
   std::vector<std::pair<std::string, int>> outcomes;  // outcome -> episodes, sorted by outcome
   store::PlanInfo plan;     // every planning figure as stored (costs, budget, validation)
+  int attempts = 1;         // runs that started the task
+  double wall_s = 0;        // s, the whole task (machine-dependent)
 
   bool reachable() const { return plan_status != "unreachable"; }
   bool planned() const { return plan_status == "found"; }
@@ -92,6 +94,14 @@ PairSummary pair_summary(const store::TaskRecord& t);  // one task (its episodes
 std::vector<PairSummary> pair_summaries(const store::ResultStore& s);  // task-identity order
 std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs);  // sorted by group
 std::vector<CoverageRow> coverage_rows(const store::ResultStore& s);
+
+// Whether the episode was executed (its outcome is a simulator outcome); the
+// others are a pair's plan status or a task error, with no path or clearance.
+bool executed(const store::EpisodeRow& e);
+
+// Every dotted parameter path a sweep point of the store sets, sorted: the
+// tidy tables' one numeric column per swept parameter.
+std::vector<std::string> sweep_paths(const store::ResultStore& s);
 
 void write_episodes_csv(const store::ResultStore& s, std::ostream& out);  // streams, one row per episode
 std::string episodes_csv(const store::ResultStore& s);
