@@ -101,11 +101,13 @@ deixis_module(store DEPS deixis_common nlohmann_json::nlohmann_json PRIVATE_DEPS
 deixis_module(run DEPS deixis_load deixis_store deixis_format TBB::tbb)
 deixis_module(perf DEPS deixis_run)
 deixis_module(report DEPS deixis_store deixis_load deixis_render deixis_format nlohmann_json::nlohmann_json)
+# Foreign formats of a result set: OMPL benchmark logs (Planner Arena), NDJSON.
+deixis_module(export DEPS deixis_report)
 deixis_module(paper DEPS deixis_load deixis_render)  # the paper's claims, reproduced (docs/paper-reproduction.md)
 include(src/report/assets.cmake)  # the HTML report's embedded scripts (web/)
 
 add_library(deixis_core INTERFACE)
-target_link_libraries(deixis_core INTERFACE deixis_report deixis_run deixis_perf deixis_paper)
+target_link_libraries(deixis_core INTERFACE deixis_report deixis_export deixis_run deixis_perf deixis_paper)
 
 add_subdirectory(app)
 
