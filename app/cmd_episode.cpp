@@ -8,10 +8,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/catalog_paths.hpp"
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "common/angles.hpp"
 #include "common/csv.hpp"
+#include "app/names.hpp"
 #include "experiment/overrides.hpp"
 #include "format/commands_json.hpp"
 #include "geometry/free_space.hpp"
@@ -22,6 +24,7 @@
 #include "load/environment_file.hpp"
 #include "load/primitives_file.hpp"
 #include "load/robot_file.hpp"
+#include "render/svg_legend.hpp"
 #include "render/svg_map.hpp"
 #include "sim/episode.hpp"
 
@@ -93,7 +96,7 @@ void add_plan_fields(nlohmann::json& j, const plan::Plan& p, const std::vector<s
 // About 90 lines: load, choose commands (given or planned), run, write the
 // outputs asked for; the output builders are apart above.
 int run_episode(const EpisodeArgs& a) {
-  const auto env = load::load_environment(a.env);
+  const auto env = load::load_environment(a.env);  // a.env, a.catalog_dir: resolved by the caller
   auto robot = load::load_robot(load::robot_path(a.robot, a.catalog_dir));
   auto catalog = load::load_primitive_catalog(a.catalog_dir + "/primitives.yaml");
   for (const auto& p : a.params) {
@@ -101,11 +104,11 @@ int run_episode(const EpisodeArgs& a) {
     experiment::apply_override(robot, catalog, key, value);
   }
   const world::Start* start = env.find_start(a.start);
-  if (!start) throw UsageError(fmt::format("{}: no start named '{}'", a.env, a.start));
+  if (!start) throw UsageError(fmt::format("{}: no start named '{}'{}", a.env, a.start, name_hint(a.start, start_ids(env))));
   const world::Goal* goal = nullptr;
   if (!a.goal.empty()) {
     goal = env.find_goal(a.goal);
-    if (!goal) throw UsageError(fmt::format("{}: no goal named '{}'", a.env, a.goal));
+    if (!goal) throw UsageError(fmt::format("{}: no goal named '{}'{}", a.env, a.goal, name_hint(a.goal, goal_ids(env))));
   }
   const world::World world(env);
   const sim::Simulator sim(world, robot, catalog);
@@ -113,7 +116,9 @@ int run_episode(const EpisodeArgs& a) {
   std::optional<plan::Plan> planned;
   if (!a.set.empty()) {
     const auto* set = catalog.find_set(a.set);
-    if (!set) throw UsageError(fmt::format("no primitive set named '{}' in {}/primitives.yaml", a.set, a.catalog_dir));
+    if (!set)
+      throw UsageError(fmt::format("no primitive set named '{}' in {}/primitives.yaml{}", a.set, a.catalog_dir,
+                                   name_hint(a.set, set_names(catalog))));
     if (!goal) throw UsageError("--set plans to a goal: give --goal");
     const auto fs = plan::build_free_space(env, robot.radius);
     plan::EdgeCache cache;
@@ -127,6 +132,14 @@ int run_episode(const EpisodeArgs& a) {
     cmds = *parsed;
     // Names the simulator does not know are the user's (the planner's commands are known).
     for (const auto& c : cmds) {
+      for (const auto& l : c.landmarks)
+        if (!env.find_landmark(l))
+          throw UsageError(fmt::format("--commands: {}: no landmark named '{}'{}", a.env, l, name_hint(l, landmark_ids(env))));
+      if (!catalog.primitives.count(c.primitive)) {
+        std::vector<std::string> known;
+        for (const auto& [name, e] : catalog.primitives) known.push_back(name);
+        throw UsageError(fmt::format("--commands: no primitive named '{}'{}", c.primitive, name_hint(c.primitive, known)));
+      }
       try {
         sim.check(c);
       } catch (const std::invalid_argument& e) {
@@ -142,13 +155,22 @@ int run_episode(const EpisodeArgs& a) {
   if (!planned || planned->status == plan::Status::found) r = sim.run(sim::start_state(*start), cmds, opt, goal);
 
   if (!a.trace.empty()) write_file_atomic(a.trace, trace_csv(r.trace));
-  if (!a.svg.empty()) {
-    write_file_atomic(a.svg, render::svg_map(env, {}, {episode_path(r, cmds, robot.radius)}));
-  }
   const bool plan_ok = !planned || planned->status == plan::Status::found;
   const bool success = plan_ok && r.outcome == sim::Outcome::reached;
   const std::string reason = plan_ok ? std::string(sim::to_string(r.outcome)) : plan::to_string(planned->status);
   const std::string detail = plan_ok ? r.detail : planned->detail;
+  if (!a.svg.empty()) {
+    const render::SvgMapOptions mo;
+    render::Legend lg;
+    lg.success = success;
+    lg.outcome = fmt::format("{}: {}{}", success ? "success" : "failure", reason, detail.empty() ? "" : " (" + detail + ")");
+    if (plan_ok && !success) {  // an execution stops where it fails
+      lg.failure = world::Vec2(r.final_state.x, r.final_state.y);
+      lg.failure_title = fmt::format("{} at ({:.2f}, {:.2f})", reason, r.final_state.x, r.final_state.y);
+    }
+    write_file_atomic(a.svg, render::with_legend(render::svg_map(env, mo, {episode_path(r, cmds, robot.radius)}), env,
+                                                 mo, lg));
+  }
   if (a.json) {
     nlohmann::json j;
     j["success"] = success;
@@ -186,7 +208,7 @@ int run_episode(const EpisodeArgs& a) {
 void add_episode(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<EpisodeArgs>();
   auto* cmd = app.add_subcommand("episode", "Run one episode from a start through a list of commands");
-  cmd->add_option("--env", a->env, "Environment YAML file")->required();
+  cmd->add_option("--env", a->env, "Environment YAML file or bundled name (living_room)")->required();
   cmd->add_option("--start", a->start, "Start id")->required();
   cmd->add_option("--goal", a->goal, "Goal id (decides reached vs missed_goal)");
   auto* commands = cmd->add_option("--commands", a->commands, "Commands P:L[,P:L...], e.g. approach:tv (go_between:L1+L2)");
@@ -194,16 +216,19 @@ void add_episode(CLI::App& app, int& exit_code) {
   commands->excludes(set);
   add_planner_options(cmd, a->planner);
   cmd->add_option("--robot", a->robot, "Robot profile name or file")->capture_default_str();
-  cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/)")->capture_default_str();
+  auto* cat = cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/; default: found, docs/catalog.md)");
   cmd->add_option("--param", a->params, "Override KEY=VALUE, e.g. robot.joints.head_pan.rate=5 (repeatable)");
   cmd->add_option("--seed", a->seed, "Noise seed")->capture_default_str();
   cmd->add_option("--noise", a->noise, "Sensor noise")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
   cmd->add_option("--trace", a->trace, "Write the per-step trace CSV here");
   cmd->add_option("--svg", a->svg, "Write the map with the path here");
   cmd->add_flag("--json", a->json, "Print the result as JSON");
-  cmd->callback([a, commands, set, &exit_code] {
+  cmd->callback([a, commands, set, cat, &exit_code] {
     if (commands->count() + set->count() != 1) throw CLI::ValidationError("give --commands or --set");
-    exit_code = run_episode(*a);
+    EpisodeArgs r = *a;
+    r.catalog_dir = catalog_dir(cat, a->catalog_dir, {a->env});
+    r.env = environment_file(a->env, r.catalog_dir);
+    exit_code = run_episode(r);
   });
 }
 

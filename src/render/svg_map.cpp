@@ -157,4 +157,9 @@ std::string svg_paths(const world::Environment& env, const SvgMapOptions& opt, c
   return paths_svg(f, f.s, paths);
 }
 
+world::Vec2 svg_point(const world::Environment& env, const SvgMapOptions& opt, world::Vec2 p) {
+  const Frame f = frame_of(env, opt);
+  return {f.X(p.x()), f.Y(p.y())};
+}
+
 }  // namespace deixis::render

@@ -35,4 +35,7 @@ std::string svg_map(const world::Environment& env, const SvgMapOptions& opt = {}
 // to a map later (the HTML report inserts them hidden and shows them on demand).
 std::string svg_paths(const world::Environment& env, const SvgMapOptions& opt, const std::vector<SvgPath>& paths);
 
+// Where the world point `p` (m) lands in svg_map(env, opt)'s pixels.
+world::Vec2 svg_point(const world::Environment& env, const SvgMapOptions& opt, world::Vec2 p);
+
 }  // namespace deixis::render
