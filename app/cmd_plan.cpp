@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/catalog_paths.hpp"
 #include "app/commands.hpp"
+#include "app/names.hpp"
 #include "app/planner_options.hpp"
 #include "app/usage_error.hpp"
 #include "experiment/overrides.hpp"
@@ -28,19 +30,21 @@ void add_plan(CLI::App& app, int& exit_code) {
   };
   auto a = std::make_shared<Args>();
   auto* cmd = app.add_subcommand("plan", "Plan a start-goal pair with a primitive set and print the plan in words");
-  cmd->add_option("--env", a->env, "Environment YAML file")->required();
+  cmd->add_option("--env", a->env, "Environment YAML file or bundled name (living_room)")->required();
   cmd->add_option("--start", a->start, "Start id")->required();
   cmd->add_option("--goal", a->goal, "Goal id")->required();
   cmd->add_option("--set", a->set, "Primitive set")->capture_default_str();
   cmd->add_option("--robot", a->robot, "Robot profile name or file")->capture_default_str();
-  cmd->add_option("--catalog", a->catalog_dir, "Catalog folder")->capture_default_str();
+  auto* cat = cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (default: found, docs/catalog.md)");
   cmd->add_option("--param", a->params, "Override KEY=VALUE (repeatable)");
   add_planner_options(cmd, a->planner);
   cmd->add_option("--noise", a->noise, "Validate candidate plans under noise (off: one noise-free run)")
       ->check(CLI::IsMember({"on", "off"}))
       ->capture_default_str();
   cmd->add_flag("--json", a->json, "Print JSON");
-  cmd->callback([a, &exit_code] {
+  cmd->callback([a, cat, &exit_code] {
+    a->catalog_dir = catalog_dir(cat, a->catalog_dir, {a->env});
+    a->env = environment_file(a->env, a->catalog_dir);
     const auto env = load::load_environment(a->env);
     auto robot = load::load_robot(load::robot_path(a->robot, a->catalog_dir));
     auto catalog = load::load_primitive_catalog(a->catalog_dir + "/primitives.yaml");
@@ -51,9 +55,11 @@ void add_plan(CLI::App& app, int& exit_code) {
     const auto* start = env.find_start(a->start);
     const auto* goal = env.find_goal(a->goal);
     const auto* set = catalog.find_set(a->set);
-    if (!start) throw UsageError(fmt::format("{}: no start named '{}'", a->env, a->start));
-    if (!goal) throw UsageError(fmt::format("{}: no goal named '{}'", a->env, a->goal));
-    if (!set) throw UsageError(fmt::format("no primitive set named '{}'", a->set));
+    if (!start) throw UsageError(fmt::format("{}: no start named '{}'{}", a->env, a->start, name_hint(a->start, start_ids(env))));
+    if (!goal) throw UsageError(fmt::format("{}: no goal named '{}'{}", a->env, a->goal, name_hint(a->goal, goal_ids(env))));
+    if (!set)
+      throw UsageError(fmt::format("no primitive set named '{}' in {}/primitives.yaml{}", a->set, a->catalog_dir,
+                                   name_hint(a->set, set_names(catalog))));
     const world::World world(env);
     const sim::Simulator sim(world, robot, catalog);
     const auto fs = plan::build_free_space(env, robot.radius);

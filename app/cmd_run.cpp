@@ -16,6 +16,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "app/catalog_paths.hpp"
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "app/usage_error.hpp"
@@ -24,6 +25,7 @@
 #include "experiment/overrides.hpp"
 #include "experiment/tasks.hpp"
 #include "load/experiment_file.hpp"
+#include "report/compare.hpp"
 #include "report/csv_report.hpp"
 #include "run/executor.hpp"
 #include "run/runner.hpp"
@@ -153,7 +155,9 @@ nlohmann::json summary_json(const experiment::Spec& spec, const std::string& db_
 
 int run_experiment(const RunArgs& a) {
   load::ExperimentOptions lo;
-  lo.catalog_dir = a.catalog_dir;
+  lo.catalog_dir = a.catalog_dir;  // resolved by the caller (catalog_paths.hpp)
+  lo.environments_dir = environments_dir(a.catalog_dir);
+  lo.base_dir = std::filesystem::path(a.catalog_dir).parent_path().string();
   lo.params_origin = "--param";
   for (const auto& p : a.params) lo.params.push_back(experiment::parse_assignment(p));
   const auto spec = load::load_experiment(a.experiment, lo);  // InputError: exit 1, nothing written
@@ -167,8 +171,11 @@ int run_experiment(const RunArgs& a) {
     if (experiment::in_shard(t, shard.index, shard.count)) tasks.push_back(t);
 
   if (a.dry_run) {  // checked and expanded; nothing is written
-    std::printf("%s: %zu tasks (%zu sweep points), %zu episodes; shard %d/%d: %zu tasks\n", spec.name.c_str(),
-                all.size(), points.size(), all.size() * spec.repetitions, shard.index, shard.count, tasks.size());
+    auto n = [](std::size_t k, const char* one, const char* many) { return fmt::format("{} {}", k, k == 1 ? one : many); };
+    std::printf("%s: %s (%s), %s; shard %d/%d: %s\n", spec.name.c_str(), n(all.size(), "task", "tasks").c_str(),
+                n(points.size(), "sweep point", "sweep points").c_str(),
+                n(all.size() * spec.repetitions, "episode", "episodes").c_str(), shard.index, shard.count,
+                n(tasks.size(), "task", "tasks").c_str());
     return 0;
   }
   std::string db_path = a.db;
@@ -186,7 +193,18 @@ int run_experiment(const RunArgs& a) {
     try {
       return store::ResultStore::open(db_path, meta, a.force);
     } catch (const store::ExperimentMismatch& e) {
-      throw std::runtime_error(fmt::format("{}\n(run with --force to discard its results and start over, or use another --db)", e.what()));
+      // Which keys differ, so the user can tell an intended change from a wrong --db.
+      std::string keys;
+      try {
+        const auto old = store::ResultStore::open_read_only(db_path);
+        for (const auto& d : report::config_differences(old.meta().config_json, meta.config_json, "the database",
+                                                        "the experiment", 8))
+          keys += "\n  " + d;
+      } catch (const std::exception&) {
+      }
+      throw std::runtime_error(fmt::format("{}{}\n(run with --force to discard its results and start over, or use "
+                                           "another --db)",
+                                           e.what(), keys.empty() ? "" : "\ndiffering keys (database -> experiment):" + keys));
     }
   }();
   for (const auto& env : spec.environments) db.put_environment(env.name, env.file_hash, read_text(env.source_file));
@@ -256,8 +274,12 @@ void add_run(CLI::App& app, int& exit_code) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("--dry-run", a->dry_run, "Check and expand the experiment, print its task counts, write nothing");
-  cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/)")->capture_default_str();
-  cmd->callback([a, &exit_code] { exit_code = run_experiment(*a); });
+  auto* cat = cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/; default: found, docs/catalog.md)");
+  cmd->callback([a, cat, &exit_code] {
+    RunArgs r = *a;
+    r.catalog_dir = catalog_dir(cat, a->catalog_dir, {a->experiment});
+    exit_code = run_experiment(r);
+  });
 }
 
 }  // namespace deixis::app

@@ -17,5 +17,8 @@ void add_compare(CLI::App& app, int& exit_code);
 void add_reproduce(CLI::App& app, int& exit_code);
 void add_import(CLI::App& app, int& exit_code);
 void add_landmarks(CLI::App& app, int& exit_code);
+void add_trace(CLI::App& app, int& exit_code);
+void add_export(CLI::App& app, int& exit_code);
+void add_info(CLI::App& app, int& exit_code);
 
 }  // namespace deixis::app

@@ -1,14 +1,48 @@
 // deixis: batch experiment harness for deictic navigation primitives.
 #include <cstdio>
+#include <algorithm>
 #include <exception>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
 #include "app/usage_error.hpp"
 #include "common/error.hpp"
+#include "common/names.hpp"
 #include "common/diagnostic.hpp"
 #include "common/version.hpp"
+
+namespace {
+
+// CLI11 checks required options before it looks at unknown ones, so a
+// mistyped `--strat` would read "--start is required": name it first.
+std::string unknown_option(CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return "";
+  CLI::App* sub = nullptr;
+  try {
+    sub = app.get_subcommand(argv[1]);
+  } catch (const CLI::OptionNotFound&) {
+    return "";
+  }
+  std::vector<std::string> known{"--help", "--help-all"};
+  for (const auto* o : sub->get_options())
+    for (const auto& n : o->get_lnames()) known.push_back("--" + n);
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) continue;
+    const std::string name = arg.substr(0, arg.find('='));
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      return fmt::format("deixis {}: unknown option {}{}", argv[1], name, deixis::name_hint(name, known));
+  }
+  return "";
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"deixis: catalog deictic navigation primitives across environments"};
@@ -27,6 +61,9 @@ int main(int argc, char** argv) {
   deixis::app::add_reproduce(app, exit_code);
   deixis::app::add_import(app, exit_code);
   deixis::app::add_landmarks(app, exit_code);
+  deixis::app::add_trace(app, exit_code);
+  deixis::app::add_export(app, exit_code);
+  deixis::app::add_info(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -36,6 +73,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    if (const auto u = unknown_option(app, argc, argv); !u.empty()) {
+      std::fprintf(stderr, "%s\n", u.c_str());
+      return 2;
+    }
     app.exit(e);
     return 2;
   } catch (const deixis::app::UsageError& e) {

@@ -489,10 +489,13 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
       own.nominal_time_s = best.v.nominal_time_s;
       own.budget.clear();
       own.chosen_from = best.from;
+      // The figures beside this text (expansions, candidates) are this set's
+      // own search, not the subset's: say so, with those numbers.
       own.detail = fmt::format("{} command{} (the plan of subset {}), {}/{} validation runs reached the goal (lower "
-                               "bound {:.2f}{})",
+                               "bound {:.2f}{}); this set's own search: {} candidate{} after {} expansions",
                                own.commands.size(), own.commands.size() == 1 ? "" : "s", best.from, best.v.successes,
-                               best.v.runs, best.v.lower, best.v.accepted ? ", accepted" : ", below planner.min_success");
+                               best.v.runs, best.v.lower, best.v.accepted ? ", accepted" : ", below planner.min_success",
+                               own.candidates, own.candidates == 1 ? "" : "s", own.expansions);
     }
     return own;
   });

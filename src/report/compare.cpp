@@ -186,7 +186,8 @@ EpisodeKey key_of(const ScenarioEpisode& e) {
 PairKey pair_of(const ScenarioEpisode& e) { return {e.environment, e.start, e.goal, e.primitive_set, e.sweep_point}; }
 
 // Differing leaves of two JSON documents as dotted paths (at most `limit`).
-void json_diff(const json& a, const json& b, const std::string& path, std::vector<std::string>& out, std::size_t limit) {
+void json_diff(const json& a, const json& b, const std::string& path, std::vector<std::string>& out, std::size_t limit,
+               const char* a_name = "BASE", const char* b_name = "CURRENT") {
   if (out.size() >= limit || a == b) return;
   if (a.is_object() && b.is_object()) {
     std::set<std::string> keys;
@@ -194,9 +195,9 @@ void json_diff(const json& a, const json& b, const std::string& path, std::vecto
     for (auto it = b.begin(); it != b.end(); ++it) keys.insert(it.key());
     for (const auto& k : keys) {
       const std::string p = path.empty() ? k : path + "." + k;
-      if (!a.contains(k)) out.push_back(p + " (only in CURRENT)");
-      else if (!b.contains(k)) out.push_back(p + " (only in BASE)");
-      else json_diff(a[k], b[k], p, out, limit);
+      if (!a.contains(k)) out.push_back(fmt::format("{} (only in {})", p, b_name));
+      else if (!b.contains(k)) out.push_back(fmt::format("{} (only in {})", p, a_name));
+      else json_diff(a[k], b[k], p, out, limit, a_name, b_name);
       if (out.size() >= limit) return;
     }
     return;
@@ -206,6 +207,18 @@ void json_diff(const json& a, const json& b, const std::string& path, std::vecto
   if (bv.size() > 60) bv = bv.substr(0, 57) + "...";
   out.push_back(fmt::format("{}: {} -> {}", path.empty() ? "(config)" : path, av, bv));
 }
+
+}  // namespace
+
+std::vector<std::string> config_differences(const std::string& a_json, const std::string& b_json, const char* a_name,
+                                            const char* b_name, std::size_t limit) {
+  std::vector<std::string> out;
+  const auto a = json::parse(a_json, nullptr, false), b = json::parse(b_json, nullptr, false);
+  if (!a.is_discarded() && !b.is_discarded()) json_diff(a, b, "", out, limit, a_name, b_name);
+  return out;
+}
+
+namespace {
 
 std::string outcome_counts(const std::vector<const ScenarioEpisode*>& eps) {
   std::map<std::string, int> n;

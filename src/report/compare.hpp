@@ -112,4 +112,9 @@ CompareResult compare(const ResultSet& base, const ResultSet& current, const Com
 std::string compare_text(const CompareResult& r);  // for the terminal
 std::string compare_html(const CompareResult& r);  // self-contained page, every name escaped
 
+// The differing leaves of two experiment configs (JSON) as dotted paths with
+// both values ("planner.max_expansions: 6000 -> 500"; "KEY (only in NAME)").
+std::vector<std::string> config_differences(const std::string& a_json, const std::string& b_json, const char* a_name,
+                                            const char* b_name, std::size_t limit = 8);
+
 }  // namespace deixis::report

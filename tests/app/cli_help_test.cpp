@@ -1,0 +1,100 @@
+// A CLI that helps (issue 16): the catalog found from any folder, bare
+// environment names, did-you-mean for every name, unknown options named,
+// `deixis info`, plurals, and `run` naming the configuration keys that differ.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/test_paths.hpp"
+
+namespace deixis::test {
+namespace {
+
+const std::string kEnvName = "crisman1993_open_field";
+std::string env_file() { return source_path("environments/" + kEnvName + ".yaml"); }
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(CliHelp, CommandsWorkFromAnyFolder) {
+  const auto dir = temp_dir("cli_anywhere");
+  // The catalog is found above the environment file.
+  auto r = run_deixis({"plan", "--env", env_file(), "--start", "origin", "--goal", "at_target", "--set", "approach_only",
+                       "--noise", "off"},
+                      dir);
+  EXPECT_NE(r.exit_code, 2) << r.err;
+  EXPECT_FALSE(has(r.err, "no such file")) << r.err;
+  // A bare name, with the catalog named by DEIXIS_CATALOG.
+  ChildOptions o = in_dir(dir);
+  o.env["DEIXIS_CATALOG"] = source_path("catalog");
+  r = run_deixis_with({"episode", "--env", kEnvName, "--start", "origin", "--commands", "approach:target", "--noise",
+                       "off"},
+                      o);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "success")) << r.out;
+  // An experiment from another folder: catalog and environment globs beside it.
+  r = run_deixis({"run", source_path("experiments/smoke.yaml"), "--dry-run"}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "(1 sweep point)")) << r.out;  // plural right
+}
+
+TEST(CliHelp, UnknownNamesGetAHint) {
+  auto r = run_deixis({"plan", "--env", kEnvName, "--strat", "origin", "--goal", "at_target"}, source_dir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "unknown option --strat")) << r.err;
+  EXPECT_TRUE(has(r.err, "did you mean '--start'")) << r.err;
+  EXPECT_FALSE(has(r.err, "is required")) << r.err;
+  r = run_deixis({"plan", "--env", kEnvName, "--start", "orign", "--goal", "at_target"}, source_dir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "no start named 'orign' (did you mean 'origin'?)")) << r.err;
+  r = run_deixis({"plan", "--env", kEnvName, "--start", "origin", "--goal", "at_targte"}, source_dir());
+  EXPECT_TRUE(has(r.err, "did you mean 'at_target'")) << r.err;
+  r = run_deixis({"plan", "--env", kEnvName, "--start", "origin", "--goal", "at_target", "--set", "papr"}, source_dir());
+  EXPECT_TRUE(has(r.err, "did you mean 'paper'")) << r.err;
+  r = run_deixis({"episode", "--env", kEnvName, "--start", "origin", "--commands", "approach:targt"}, source_dir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "no landmark named 'targt' (did you mean 'target'?)")) << r.err;
+  r = run_deixis({"episode", "--env", "crisman1993_open_fild", "--start", "origin", "--commands", "approach:target"},
+                 source_dir());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "did you mean 'crisman1993_open_field'")) << r.err;
+}
+
+TEST(CliHelp, InfoListsStartsGoalsLandmarksAndWalls) {
+  const auto r = run_deixis({"info", kEnvName}, source_dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* part : {"starts (", "origin at (", "goals (", "at_target at (", "landmarks (", "target", "sees",
+                           "seen from starts:", "walls:"})
+    EXPECT_TRUE(has(r.out, part)) << part << "\n" << r.out;
+}
+
+TEST(CliHelp, RunNamesTheConfigurationKeysThatDiffer) {
+  const auto dir = temp_dir("cli_config");
+  const std::string db = dir + "/s.db";
+  auto r = run_deixis({"run", "experiments/smoke.yaml", "--db", db, "--threads", "2", "--progress", "none"},
+                      source_dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_deixis({"run", "experiments/smoke.yaml", "--db", db, "--progress", "none", "--param",
+                  "robot.max_speed=2"},
+                 source_dir());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(has(r.err, "differing keys")) << r.err;
+  EXPECT_TRUE(has(r.err, "robot.max_speed")) << r.err;
+}
+
+TEST(CliHelp, EpisodeSvgHasALegendAndTheOutcome) {
+  const auto dir = temp_dir("cli_svg");
+  const auto r = run_deixis({"episode", "--env", kEnvName, "--start", "origin", "--commands", "approach:target",
+                             "--noise", "off", "--svg", dir + "/p.svg"},
+                            source_dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto svg = read_file(dir + "/p.svg");
+  EXPECT_TRUE(has(svg, "class=\"legend\"")) << svg;
+  EXPECT_TRUE(has(svg, "class=\"outcome\"")) << svg;
+  EXPECT_TRUE(has(svg, ">success: reached")) << svg;
+  for (const char* key : {">start<", ">goal<", ">landmark<", ">path<", ">command start<"}) EXPECT_TRUE(has(svg, key)) << key;
+}
+
+}  // namespace
+}  // namespace deixis::test
