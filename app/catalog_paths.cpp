@@ -40,6 +40,12 @@ bool bare_name(const std::string& s) {
   return s.find('/') == std::string::npos && !ends(".yaml") && !ends(".yml");
 }
 
+// The working folder's catalog keeps its short relative name (messages name it as before).
+std::string shortest(const std::string& found, const std::string& value) {
+  std::error_code ec;
+  return fs::equivalent(found, value, ec) ? value : found;
+}
+
 }  // namespace
 
 std::string catalog_dir(const CLI::Option* option, const std::string& value, const std::vector<std::string>& near) {
@@ -50,9 +56,9 @@ std::string catalog_dir(const CLI::Option* option, const std::string& value, con
     std::error_code ec;
     const fs::path p(f);
     if (!fs::exists(p, ec)) continue;
-    if (auto c = catalog_above(fs::is_directory(p, ec) ? p : p.parent_path()); !c.empty()) return c;
+    if (auto c = catalog_above(fs::is_directory(p, ec) ? p : p.parent_path()); !c.empty()) return shortest(c, value);
   }
-  if (auto c = catalog_above(fs::current_path()); !c.empty()) return c;
+  if (auto c = catalog_above(fs::current_path()); !c.empty()) return shortest(c, value);
   if (is_catalog(DEIXIS_SHARE_DIR "/catalog")) return DEIXIS_SHARE_DIR "/catalog";
   return value;  // the default ("catalog"): its loader names what is missing
 }

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "app/catalog_paths.hpp"
 #include "app/commands.hpp"
 #include "load/any_file.hpp"
 #include "load/environment_file.hpp"
@@ -18,14 +19,15 @@ void add_validate(CLI::App& app, int& exit_code) {
   auto catalog_dir = std::make_shared<std::string>("catalog");
   cmd->add_option("files", *files, "YAML files to check")->required();
   cmd->add_flag("-q,--quiet", *quiet, "Print problems only, no summary table");
-  cmd->add_option("--catalog", *catalog_dir, "Catalog folder experiments resolve against")->capture_default_str();
-  cmd->callback([files, quiet, catalog_dir, &exit_code] {
+  auto* cat = cmd->add_option("--catalog", *catalog_dir, "Catalog folder experiments resolve against (default: found, docs/catalog.md)");
+  cmd->callback([files, quiet, catalog_dir, cat, &exit_code] {
     int bad = 0;
     std::vector<std::string> rows;
     std::vector<std::string> others;
     for (const auto& f : *files) {
       if (load::detect_kind(f) != load::FileKind::environment) {
-        auto c = load::check_any_file(f, *catalog_dir);
+        const std::string catalog = app::catalog_dir(cat, *catalog_dir, {f});
+        auto c = load::check_any_file(f, catalog, environments_dir(catalog));
         for (const auto& p : c.problems) std::fprintf(stderr, "%s\n", p.str().c_str());
         if (!c.ok) ++bad;
         else others.push_back(fmt::format("{} {} ({}): {}", load::to_string(c.kind), c.name, f, c.summary));

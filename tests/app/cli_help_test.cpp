@@ -94,6 +94,16 @@ TEST(CliHelp, EpisodeSvgHasALegendAndTheOutcome) {
   EXPECT_TRUE(has(svg, "class=\"outcome\"")) << svg;
   EXPECT_TRUE(has(svg, ">success: reached")) << svg;
   for (const char* key : {">start<", ">goal<", ">landmark<", ">path<", ">command start<"}) EXPECT_TRUE(has(svg, key)) << key;
+  EXPECT_FALSE(has(svg, "class=\"failure-point\""));
+  // A failure: its outcome, and a cross where it failed (the path's end).
+  const auto f = run_deixis({"episode", "--env", "living_room", "--start", "hallway", "--commands", "approach:tv_screen",
+                             "--svg", dir + "/f.svg"},
+                            source_dir());
+  ASSERT_EQ(f.exit_code, 1) << f.err;
+  const auto fsvg = read_file(dir + "/f.svg");
+  EXPECT_TRUE(has(fsvg, ">failure: target_lost")) << fsvg;
+  EXPECT_TRUE(has(fsvg, "class=\"failure-point\"")) << fsvg;
+  EXPECT_TRUE(has(fsvg, ">failure point<")) << fsvg;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -18,13 +19,29 @@
 namespace deixis::test {
 namespace {
 
-// The smoke sweep with traces: failures, run once for the suite.
-const std::string& smoke_db() {
+// A small sweep that fails in several ways (noisy cameras and sonar, plans
+// barely validated) with traces: failures, run once for the suite.
+const char* kFailing = R"(name: fail_probe
+environments: [living_room]
+primitive_sets: [approach_only]
+robot: crisman1993
+repetitions: 6
+seed: 3
+traces: failures
+params:
+  robot.camera.pixel_noise: 6
+  robot.sonar.noise_m: 0.3
+planner:
+  max_commands: 3
+  max_expansions: 100
+  validation_runs: 2
+  min_success: 0.01
+)";
+
+const std::string& sweep_db() {
   static const std::string db = [] {
     const auto dir = temp_dir("export_app");
-    std::string text = read_file(source_path("experiments/smoke.yaml"));
-    text.replace(text.find("traces: 1"), 9, "traces: failures");
-    const auto exp = write_temp_file(dir, "smoke_failures.yaml", text);
+    const auto exp = write_temp_file(dir, "fail_probe.yaml", kFailing);
     const auto r = run_deixis({"run", exp, "--db", dir + "/s.db", "--threads", "2", "--progress", "none"}, source_dir());
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return dir + "/s.db";
@@ -33,11 +50,11 @@ const std::string& smoke_db() {
 }
 
 TEST(TraceApp, ExportsAStoredTraceAtFullPrecision) {
-  const auto store = store::ResultStore::open_read_only(smoke_db());
+  const auto store = store::ResultStore::open_read_only(sweep_db());
   const auto index = store.trace_index();
   ASSERT_FALSE(index.empty());
   const auto& [task, rep] = index.front();
-  const auto r = run_deixis({"trace", smoke_db(), task, std::to_string(rep), "--csv"});
+  const auto r = run_deixis({"trace", sweep_db(), task, std::to_string(rep), "--csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = parse_csv(r.out);
   const auto pts = *store.trace(task, rep);
@@ -49,28 +66,32 @@ TEST(TraceApp, ExportsAStoredTraceAtFullPrecision) {
     EXPECT_EQ(std::strtod(rows[i + 1][2].c_str(), nullptr), pts[i].y);
   }
   // A unique prefix of the id will do; a repetition without a trace is named.
-  EXPECT_EQ(run_deixis({"trace", smoke_db(), task.substr(0, 10), std::to_string(rep), "--csv"}).out, r.out);
-  const auto missing = run_deixis({"trace", smoke_db(), task, "99", "--csv"});
+  EXPECT_EQ(run_deixis({"trace", sweep_db(), task.substr(0, 10), std::to_string(rep), "--csv"}).out, r.out);
+  const auto missing = run_deixis({"trace", sweep_db(), task, "99", "--csv"});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("has no stored trace"), std::string::npos) << missing.err;
 }
 
-TEST(TraceApp, FailuresPolicyKeepsAFailedRunsTrace) {
-  const auto store = store::ResultStore::open_read_only(smoke_db());
-  int failed_with_trace = 0;
+TEST(TraceApp, FailuresPolicyKeepsAFailedRunOfEachOutcome) {
+  const auto store = store::ResultStore::open_read_only(sweep_db());
+  int failed = 0;
   store.for_each_task(
       [&](const store::TaskRecord& t) {
+        std::set<std::string> outcomes, traced;
+        for (const auto& e : t.episodes)
+          if (t.plan.status == "found" && !e.success) outcomes.insert(e.outcome), ++failed;
         for (const auto& [rep, pts] : t.traces)
           for (const auto& e : t.episodes)
-            if (e.repetition == rep && !e.success) ++failed_with_trace;
+            if (e.repetition == rep && !e.success) traced.insert(e.outcome);
+        EXPECT_EQ(traced, outcomes) << t.task_id;
       },
       {.episodes = true, .traces = true});
-  EXPECT_GT(failed_with_trace, 0);
+  EXPECT_GT(failed, 0) << "no executed failure in the sweep to look at";
 }
 
 TEST(ExportApp, NdjsonHasOneTypedObjectPerEpisode) {
   const auto dir = temp_dir("export_ndjson");
-  const auto r = run_deixis({"export", smoke_db(), "--format", "ndjson", "--out", dir});
+  const auto r = run_deixis({"export", sweep_db(), "--format", "ndjson", "--out", dir});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(read_file(dir + "/episodes.ndjson"));
   std::string line;
@@ -84,14 +105,14 @@ TEST(ExportApp, NdjsonHasOneTypedObjectPerEpisode) {
     if (j["outcome"] == "unreachable") EXPECT_TRUE(j["reference_length_m"].is_null());
     ++n;
   }
-  const auto store = store::ResultStore::open_read_only(smoke_db());
+  const auto store = store::ResultStore::open_read_only(sweep_db());
   EXPECT_EQ(static_cast<std::int64_t>(n), store.summary().episodes);
   EXPECT_TRUE(std::filesystem::exists(dir + "/tasks.ndjson"));
 }
 
 TEST(ExportApp, OmplWritesOneLogPerPair) {
   const auto dir = temp_dir("export_ompl");
-  const auto r = run_deixis({"export", smoke_db(), "--format", "ompl", "--out", dir});
+  const auto r = run_deixis({"export", sweep_db(), "--format", "ompl", "--out", dir});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto files = folder_listing(dir);
   ASSERT_FALSE(files.empty());
@@ -101,6 +122,7 @@ TEST(ExportApp, OmplWritesOneLogPerPair) {
     EXPECT_EQ(text.rfind("deixis version ", 0), 0u);
     EXPECT_NE(text.find("\nExperiment "), std::string::npos);
     EXPECT_NE(text.find(" planners\napproach_only\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("\nExperiment living_room."), std::string::npos);
   }
 }
 

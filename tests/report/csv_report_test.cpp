@@ -89,7 +89,7 @@ TEST(EpisodesCsv, EqualResultSetsGiveIdenticalBytesWhateverTheWriteOrder) {
   }
   const auto f1 = csv_files(s1), f2 = csv_files(s2);
   ASSERT_EQ(f1.size(), f2.size());
-  // tasks.csv's planning-cost columns report the machine and the schedule
+  // tasks.csv's planning-cost, attempts and wall-time columns report the machine and the schedule
   // (plan_wall_s differs here); every other field must match byte for byte.
   auto without_costs = [](const std::string& name, const std::string& text) {
     if (name != "tasks.csv") return text;
@@ -97,9 +97,9 @@ TEST(EpisodesCsv, EqualResultSetsGiveIdenticalBytesWhateverTheWriteOrder) {
     std::string out;
     std::vector<std::size_t> drop;
     for (std::size_t i = 0; i < rows[0].size(); ++i)
-      for (const char* c : {"expansions", "sim_steps", "cache_hits", "cache_misses", "plan_wall_s"})
+      for (const char* c : {"expansions", "sim_steps", "cache_hits", "cache_misses", "plan_wall_s", "attempts", "wall_s"})
         if (rows[0][i] == c) drop.push_back(i);
-    EXPECT_EQ(drop.size(), 5u);
+    EXPECT_EQ(drop.size(), 7u);
     for (auto& r : rows) {
       for (auto it = drop.rbegin(); it != drop.rend(); ++it) r.erase(r.begin() + static_cast<long>(*it));
       out += csv_row(r);

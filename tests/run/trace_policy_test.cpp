@@ -18,11 +18,16 @@
 namespace deixis {
 namespace {
 
-experiment::Spec smoke(int repetitions) {
+// A small sweep that fails in several ways: noisy cameras and sonar, plans barely validated.
+experiment::Spec failing(int repetitions) {
   load::ExperimentOptions opt;
   opt.catalog_dir = test::source_path("catalog");
   opt.environments_dir = test::source_path("environments");
-  auto c = load::check_experiment_file(test::source_path("experiments/smoke.yaml"), opt);
+  const std::string text =
+      "name: fail_probe\nenvironments: [living_room]\nprimitive_sets: [approach_only]\nrobot: crisman1993\n"
+      "repetitions: 6\nseed: 3\nparams:\n  robot.camera.pixel_noise: 6\n  robot.sonar.noise_m: 0.3\n"
+      "planner:\n  max_commands: 3\n  max_expansions: 100\n  validation_runs: 2\n  min_success: 0.01\n";
+  auto c = load::check_experiment_text(text, "fail_probe.yaml", opt);
   EXPECT_TRUE(c.spec);
   auto spec = *c.spec;
   spec.repetitions = repetitions;
@@ -47,7 +52,7 @@ std::set<int> traced(const store::TaskRecord& r) {
 }
 
 TEST(TracePolicy, FailuresKeepsTheFirstOfEachOutcomeAndOneSuccessWithoutChangingResults) {
-  auto spec = smoke(6);
+  auto spec = failing(6);
   spec.traces = 0;
   const auto none = run_all(spec);
   spec.trace_mode = experiment::TraceMode::failures;
@@ -91,11 +96,11 @@ TEST(TracePolicy, FailuresKeepsTheFirstOfEachOutcomeAndOneSuccessWithoutChanging
       if (e.success) EXPECT_LE(e.goal_distance_m, 1.5);  // stopped inside (or at) the goal disc
     }
   }
-  EXPECT_GT(failed, 0) << "the smoke sweep has no failed execution to check";
+  EXPECT_GT(failed, 0) << "the sweep has no failed execution to check";
 }
 
 TEST(TracePolicy, ACountKeepsTheFirstRepetitions) {
-  auto spec = smoke(3);
+  auto spec = failing(3);
   spec.traces = 2;
   for (const auto& r : run_all(spec))
     if (r.plan.status == "found") EXPECT_EQ(traced(r), (std::set<int>{0, 1})) << r.task_id;
