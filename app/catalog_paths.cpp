@@ -64,9 +64,10 @@ std::string catalog_dir(const CLI::Option* option, const std::string& value, con
 }
 
 std::string environments_dir(const std::string& catalog) {
-  return (fs::path(catalog).parent_path().empty() ? fs::path("environments")
-                                                   : fs::path(catalog).parent_path() / "environments")
-      .string();
+  std::error_code ec;
+  const fs::path beside = fs::path(catalog).parent_path() / "environments";
+  // A catalog without environments beside it (a copied catalog/): the working folder's.
+  return !fs::path(catalog).parent_path().empty() && fs::is_directory(beside, ec) ? beside.string() : "environments";
 }
 
 std::string environment_file(const std::string& env, const std::string& catalog) {

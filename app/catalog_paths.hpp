@@ -13,7 +13,7 @@ namespace deixis::app {
 
 // `option` is the command's --catalog (its value is used only when given).
 std::string catalog_dir(const CLI::Option* option, const std::string& value, const std::vector<std::string>& near);
-// The environments folder beside a catalog folder.
+// The environments folder beside a catalog folder (else the working folder's).
 std::string environments_dir(const std::string& catalog);
 // --env: an existing file as given; a bare name (no '/', no .yaml) from the
 // environments beside the catalog. UsageError naming the known ones otherwise.

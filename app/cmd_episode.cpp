@@ -134,11 +134,11 @@ int run_episode(const EpisodeArgs& a) {
     for (const auto& c : cmds) {
       for (const auto& l : c.landmarks)
         if (!env.find_landmark(l))
-          throw UsageError(fmt::format("--commands: {}: no landmark named '{}'{}", a.env, l, name_hint(l, landmark_ids(env))));
+          throw UsageError(fmt::format("--commands: unknown landmark '{}' in {}{}", l, a.env, name_hint(l, landmark_ids(env))));
       if (!catalog.primitives.count(c.primitive)) {
         std::vector<std::string> known;
         for (const auto& [name, e] : catalog.primitives) known.push_back(name);
-        throw UsageError(fmt::format("--commands: no primitive named '{}'{}", c.primitive, name_hint(c.primitive, known)));
+        throw UsageError(fmt::format("--commands: unknown primitive '{}'{}", c.primitive, name_hint(c.primitive, known)));
       }
       try {
         sim.check(c);

@@ -1,5 +1,6 @@
 // deixis validate FILE...: check environment (and other catalog) files.
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -27,7 +28,8 @@ void add_validate(CLI::App& app, int& exit_code) {
     for (const auto& f : *files) {
       if (load::detect_kind(f) != load::FileKind::environment) {
         const std::string catalog = app::catalog_dir(cat, *catalog_dir, {f});
-        auto c = load::check_any_file(f, catalog, environments_dir(catalog));
+        auto c = load::check_any_file(f, catalog, environments_dir(catalog),
+                                      std::filesystem::path(catalog).parent_path().string());
         for (const auto& p : c.problems) std::fprintf(stderr, "%s\n", p.str().c_str());
         if (!c.ok) ++bad;
         else others.push_back(fmt::format("{} {} ({}): {}", load::to_string(c.kind), c.name, f, c.summary));

@@ -54,7 +54,8 @@ FileKind detect_kind(const std::string& path) {
   return FileKind::environment;
 }
 
-AnyCheck check_any_file(const std::string& path, const std::string& catalog_dir, const std::string& environments_dir) {
+AnyCheck check_any_file(const std::string& path, const std::string& catalog_dir, const std::string& environments_dir,
+                        const std::string& base_dir) {
   AnyCheck out;
   out.kind = detect_kind(path);
   switch (out.kind) {
@@ -95,6 +96,7 @@ AnyCheck check_any_file(const std::string& path, const std::string& catalog_dir,
       ExperimentOptions opt;
       opt.catalog_dir = catalog_dir;
       opt.environments_dir = environments_dir;
+      opt.base_dir = base_dir;
       auto c = check_experiment_file(path, opt);
       out.problems = std::move(c.problems);
       if (c.spec) {

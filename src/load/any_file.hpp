@@ -22,8 +22,9 @@ struct AnyCheck {
   Diagnostics problems;
 };
 
-// Experiments resolve their names against catalog_dir and environments_dir.
+// Experiments resolve their names against catalog_dir and environments_dir
+// (and relative paths also against base_dir: ExperimentOptions::base_dir).
 AnyCheck check_any_file(const std::string& path, const std::string& catalog_dir = "catalog",
-                        const std::string& environments_dir = "environments");
+                        const std::string& environments_dir = "environments", const std::string& base_dir = "");
 
 }  // namespace deixis::load

@@ -37,6 +37,14 @@ TEST(CliHelp, CommandsWorkFromAnyFolder) {
   r = run_deixis({"run", source_path("experiments/smoke.yaml"), "--dry-run"}, dir);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(has(r.out, "(1 sweep point)")) << r.out;  // plural right
+  r = run_deixis({"run", source_path("experiments/catalog.yaml"), "--dry-run"}, dir);  // globs: environments/*.yaml
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  r = run_deixis({"validate", source_path("experiments/catalog.yaml")}, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // Without a catalog in reach a bare name says what to do.
+  r = run_deixis({"info", kEnvName}, dir);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(has(r.err, "DEIXIS_CATALOG")) << r.err;
 }
 
 TEST(CliHelp, UnknownNamesGetAHint) {
@@ -54,7 +62,8 @@ TEST(CliHelp, UnknownNamesGetAHint) {
   EXPECT_TRUE(has(r.err, "did you mean 'paper'")) << r.err;
   r = run_deixis({"episode", "--env", kEnvName, "--start", "origin", "--commands", "approach:targt"}, source_dir());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(has(r.err, "no landmark named 'targt' (did you mean 'target'?)")) << r.err;
+  EXPECT_TRUE(has(r.err, "unknown landmark 'targt'")) << r.err;
+  EXPECT_TRUE(has(r.err, "(did you mean 'target'?)")) << r.err;
   r = run_deixis({"episode", "--env", "crisman1993_open_fild", "--start", "origin", "--commands", "approach:target"},
                  source_dir());
   EXPECT_EQ(r.exit_code, 2);
