@@ -1,6 +1,10 @@
 #include "export/ndjson.hpp"
 
 #include <cmath>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -28,7 +32,12 @@ json identity(const store::TaskRecord& t) {
 }  // namespace
 
 void write_episodes_ndjson(const store::ResultStore& s, std::ostream& out) {
-  s.for_each_task([&out](const store::TaskRecord& t) {
+  std::optional<std::set<std::pair<std::string, int>>> traced;  // read inside the pass: one snapshot
+  s.for_each_task([&](const store::TaskRecord& t) {
+    if (!traced) {
+      const auto index = s.trace_index();
+      traced.emplace(index.begin(), index.end());
+    }
     const std::string commands = report::commands_text(t.plan.commands);
     for (const auto& e : t.episodes) {
       const bool ran = report::executed(e);
@@ -57,6 +66,7 @@ void write_episodes_ndjson(const store::ResultStore& s, std::ostream& out) {
       j["failure_x"] = number(e.failure_x);
       j["failure_y"] = number(e.failure_y);
       j["goal_distance_m"] = number(e.goal_distance_m);
+      j["traced"] = traced->count({t.task_id, e.repetition}) > 0;
       out << j.dump() << '\n';
     }
   });

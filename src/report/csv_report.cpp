@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <tuple>
@@ -89,14 +90,22 @@ std::vector<std::string> episodes_columns(const std::vector<std::string>& sweep)
                              "plan_status", "commands", "n_commands", "commands_issued", "commands_completed",
                              "path_length_m", "reference_length_m", "spl", "sim_time_s", "min_clearance_m", "steps",
                              "final_x", "final_y", "failed_command", "failed_primitive", "failure_x", "failure_y",
-                             "goal_distance_m"};
+                             "goal_distance_m", "traced"};
   c.insert(c.end(), sweep.begin(), sweep.end());
   return c;
 }
 
 std::string episodes_header(const std::vector<std::string>& sweep) { return csv_row(episodes_columns(sweep)); }
 
-void episode_rows(const store::TaskRecord& t, const std::vector<std::string>& sweep, std::ostream& out) {
+// (task_id, repetition) of the stored traces: the `traced` column (deixis trace exports them).
+using TraceSet = std::set<std::pair<std::string, int>>;
+TraceSet trace_set(const store::ResultStore& s) {
+  const auto index = s.trace_index();
+  return {index.begin(), index.end()};
+}
+
+void episode_rows(const store::TaskRecord& t, const std::vector<std::string>& sweep, const TraceSet& traces,
+                  std::ostream& out) {
   const auto& k = t.key;
   const std::string commands = commands_text(t.plan.commands);
   const auto params = sweep_fields(k.sweep_point, sweep);
@@ -113,7 +122,8 @@ void episode_rows(const store::TaskRecord& t, const std::vector<std::string>& sw
           std::to_string(e.commands_completed), ran ? value(e.path_length_m) : "", length(e.reference_length_m),
           value(e.spl), value(e.sim_time_s), ran ? value(e.min_clearance_m) : "", std::to_string(e.steps),
           value(e.final_x), value(e.final_y), count_or_none(e.failed_command), e.failed_primitive,
-          value(e.failure_x), value(e.failure_y), value(e.goal_distance_m)})
+          value(e.failure_x), value(e.failure_y), value(e.goal_distance_m),
+          std::string(traces.count({t.task_id, e.repetition}) ? "1" : "0")})
       f.push_back(csv_field(v));
     for (const auto& v : params) f.push_back(v);
     out << join_fields(f);
@@ -215,7 +225,11 @@ std::vector<CoverageRow> coverage_rows(const store::ResultStore& s) { return cov
 void write_episodes_csv(const store::ResultStore& s, std::ostream& out) {
   const auto sweep = sweep_paths(s);
   out << episodes_header(sweep);
-  s.for_each_task([&](const store::TaskRecord& t) { episode_rows(t, sweep, out); });
+  std::optional<TraceSet> traces;  // read inside the pass's transaction: the same snapshot
+  s.for_each_task([&](const store::TaskRecord& t) {
+    if (!traces) traces = trace_set(s);
+    episode_rows(t, sweep, *traces, out);
+  });
 }
 
 std::string episodes_csv(const store::ResultStore& s) {
@@ -292,11 +306,13 @@ std::vector<std::pair<std::string, std::string>> csv_files(const store::ResultSt
   // One read transaction per pass; the sweep's paths first (a sweep writes
   // every point's tasks, so a concurrent writer adds no new path in between).
   const auto sweep = sweep_paths(s);
+  std::optional<TraceSet> traces;  // read inside the pass's transaction: the same snapshot
   std::ostringstream episodes;
   episodes << episodes_header(sweep);
   std::vector<PairSummary> pairs;
   s.for_each_task([&](const store::TaskRecord& t) {
-    episode_rows(t, sweep, episodes);
+    if (!traces) traces = trace_set(s);
+    episode_rows(t, sweep, *traces, episodes);
     pairs.push_back(summarize(t));
   });
   return {{"episodes.csv", episodes.str()},

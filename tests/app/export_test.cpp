@@ -95,11 +95,13 @@ TEST(ExportApp, NdjsonHasOneTypedObjectPerEpisode) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(read_file(dir + "/episodes.ndjson"));
   std::string line;
-  std::size_t n = 0;
+  std::size_t n = 0, traced = 0;
   while (std::getline(in, line)) {
     const auto j = nlohmann::json::parse(line);
     EXPECT_TRUE(j["seed"].is_string());
     EXPECT_TRUE(j["success"].is_boolean());
+    EXPECT_TRUE(j["traced"].is_boolean());
+    traced += j["traced"].get<bool>();
     EXPECT_TRUE(j["sweep_point"].is_object());
     EXPECT_TRUE(j["path_length_m"].is_number() || j["path_length_m"].is_null());
     if (j["outcome"] == "unreachable") EXPECT_TRUE(j["reference_length_m"].is_null());
@@ -107,6 +109,7 @@ TEST(ExportApp, NdjsonHasOneTypedObjectPerEpisode) {
   }
   const auto store = store::ResultStore::open_read_only(sweep_db());
   EXPECT_EQ(static_cast<std::int64_t>(n), store.summary().episodes);
+  EXPECT_EQ(static_cast<std::int64_t>(traced), store.summary().traces);
   EXPECT_TRUE(std::filesystem::exists(dir + "/tasks.ndjson"));
 }
 

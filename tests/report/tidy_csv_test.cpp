@@ -50,6 +50,7 @@ const char* kNumeric[] = {"repetition", "n_commands", "commands_issued", "comman
 TEST(TidyCsv, UndefinedIsEmptyAndNumbersParse) {
   const auto dir = test::temp_dir("tidy");
   auto found = sample_task();
+  found.traces.push_back({2, {{0.5, 1, 2, 3, 4, 5, 6, 7, 8}}});  // the collision keeps its trace
   auto unreachable = sample_task({.goal = "far", .plan_status = "unreachable", .successes = 0});
   for (auto& e : unreachable.episodes) {  // as the executor stores an unplanned repetition
     e.outcome = "unreachable", e.path_length_m = 0, e.min_clearance_m = 0, e.commands_completed = 0;
@@ -77,6 +78,8 @@ TEST(TidyCsv, UndefinedIsEmptyAndNumbersParse) {
   EXPECT_EQ(std::stod(collided.at("failure_x")), found.episodes[2].final_x);
   EXPECT_EQ(std::stod(collided.at("goal_distance_m")), found.episodes[2].goal_distance_m);
   EXPECT_NE(collided.at("min_clearance_m"), "");  // executed: its clearance is a value
+  EXPECT_EQ(collided.at("traced"), "1");
+  EXPECT_EQ(ok.at("traced"), "0");
   EXPECT_EQ(never.at("reference_length_m"), "");  // -1 in the store: undefined
   EXPECT_EQ(never.at("path_length_m"), "");       // never executed
   EXPECT_EQ(never.at("min_clearance_m"), "");
