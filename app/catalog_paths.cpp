@@ -59,6 +59,14 @@ std::string catalog_dir(const CLI::Option* option, const std::string& value, con
     if (auto c = catalog_above(fs::is_directory(p, ec) ? p : p.parent_path()); !c.empty()) return shortest(c, value);
   }
   if (auto c = catalog_above(fs::current_path()); !c.empty()) return shortest(c, value);
+  // Installed: <prefix>/share/deixis beside <prefix>/bin/deixis (a relocated
+  // prefix too), else the prefix the build was configured with.
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path share = exe.parent_path().parent_path() / "share" / "deixis" / "catalog";
+    if (is_catalog(share)) return share.string();
+  }
   if (is_catalog(DEIXIS_SHARE_DIR "/catalog")) return DEIXIS_SHARE_DIR "/catalog";
   return value;  // the default ("catalog"): its loader names what is missing
 }

@@ -3,6 +3,7 @@
 // `deixis info`, plurals, and `run` naming the configuration keys that differ.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -45,6 +46,25 @@ TEST(CliHelp, CommandsWorkFromAnyFolder) {
   r = run_deixis({"info", kEnvName}, dir);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_TRUE(has(r.err, "DEIXIS_CATALOG")) << r.err;
+}
+
+// An installed layout (<prefix>/bin/deixis, <prefix>/share/deixis/{catalog,environments}):
+// bare names work from any folder without a checkout in reach.
+TEST(CliHelp, TheInstalledShareFolderIsFound) {
+  namespace fs = std::filesystem;
+  const auto prefix = temp_dir("cli_prefix");
+  fs::create_directories(prefix + "/bin");
+  fs::create_directories(prefix + "/share/deixis");
+  fs::copy_file(deixis_binary(), prefix + "/bin/deixis");
+  fs::permissions(prefix + "/bin/deixis", fs::perms::owner_all, fs::perm_options::add);
+  for (const char* d : {"catalog", "environments"})
+    fs::copy(source_path(d), prefix + "/share/deixis/" + d, fs::copy_options::recursive);
+  const auto elsewhere = temp_dir("cli_elsewhere");
+  // The copy, not the built binary (run_deixis runs that one).
+  const std::string cmd = "cd '" + elsewhere + "' && '" + prefix + "/bin/deixis' info " + kEnvName + " > out.txt 2> err.txt";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(elsewhere + "/err.txt");
+  EXPECT_TRUE(has(read_file(elsewhere + "/out.txt"), "origin at (")) << read_file(elsewhere + "/out.txt");
+  EXPECT_TRUE(has(read_file(elsewhere + "/out.txt"), prefix + "/share/deixis/environments/")) << read_file(elsewhere + "/out.txt");
 }
 
 TEST(CliHelp, UnknownNamesGetAHint) {
