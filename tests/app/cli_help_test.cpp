@@ -3,6 +3,8 @@
 // `deixis info`, plurals, and `run` naming the configuration keys that differ.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -133,6 +135,22 @@ TEST(CliHelp, EpisodeSvgHasALegendAndTheOutcome) {
   EXPECT_TRUE(has(fsvg, ">failure: target_lost")) << fsvg;
   EXPECT_TRUE(has(fsvg, "class=\"failure-point\"")) << fsvg;
   EXPECT_TRUE(has(fsvg, ">failure point<")) << fsvg;
+}
+
+// plan --json's words agree with its numbers: a set that adopts a subset's
+// plan says so, and the figures it names are its own search's (the JSON's).
+TEST(CliHelp, PlanJsonTextAgreesWithItsNumbers) {
+  const auto r = run_deixis({"plan", "--env", "office_suite", "--start", "entrance", "--goal", "meeting_room", "--set",
+                             "full", "--json"},
+                            source_dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const std::string detail = j["detail"];
+  const auto at = detail.find(" after ");
+  ASSERT_NE(at, std::string::npos) << detail;
+  EXPECT_EQ(std::stoull(detail.substr(at + 7)), j["expansions"].get<std::uint64_t>()) << detail;
+  const std::string from = j["chosen_from"];
+  if (!from.empty()) EXPECT_TRUE(has(detail, "(the plan of subset " + from + ")")) << detail;
 }
 
 }  // namespace
