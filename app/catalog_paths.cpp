@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "app/usage_error.hpp"
-#include "common/names.hpp"
+#include "deixis/common/names.hpp"
 
 #ifndef DEIXIS_SHARE_DIR
 #define DEIXIS_SHARE_DIR "/usr/local/share/deixis"

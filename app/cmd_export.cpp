@@ -10,9 +10,9 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "app/usage_error.hpp"
-#include "export/ndjson.hpp"
-#include "export/ompl.hpp"
-#include "store/result_store.hpp"
+#include "deixis/export/ndjson.hpp"
+#include "deixis/export/ompl.hpp"
+#include "deixis/store/result_store.hpp"
 
 namespace deixis::app {
 

@@ -8,11 +8,11 @@
 
 #include "app/catalog_paths.hpp"
 #include "app/commands.hpp"
-#include "common/angles.hpp"
-#include "load/environment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "sim/episode.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "deixis/sim/episode.hpp"
 
 namespace deixis::app {
 

@@ -8,8 +8,8 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "app/usage_error.hpp"
-#include "common/csv.hpp"
-#include "store/result_store.hpp"
+#include "deixis/common/csv.hpp"
+#include "deixis/store/result_store.hpp"
 
 namespace deixis::app {
 

@@ -8,8 +8,8 @@
 
 #include "app/catalog_paths.hpp"
 #include "app/commands.hpp"
-#include "load/any_file.hpp"
-#include "load/environment_file.hpp"
+#include "deixis/load/any_file.hpp"
+#include "deixis/load/environment_file.hpp"
 
 namespace deixis::app {
 

@@ -11,10 +11,10 @@
 
 #include "app/commands.hpp"
 #include "app/usage_error.hpp"
-#include "common/error.hpp"
-#include "common/names.hpp"
-#include "common/diagnostic.hpp"
-#include "common/version.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/names.hpp"
+#include "deixis/common/diagnostic.hpp"
+#include "deixis/common/version.hpp"
 
 namespace {
 

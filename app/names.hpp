@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "common/names.hpp"
-#include "primitives/catalog.hpp"
-#include "world/environment.hpp"
+#include "deixis/common/names.hpp"
+#include "deixis/primitives/catalog.hpp"
+#include "deixis/world/environment.hpp"
 
 namespace deixis::app {
 

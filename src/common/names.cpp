@@ -1,4 +1,4 @@
-#include "common/names.hpp"
+#include "deixis/common/names.hpp"
 
 #include <algorithm>
 

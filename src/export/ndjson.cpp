@@ -1,4 +1,4 @@
-#include "export/ndjson.hpp"
+#include "deixis/export/ndjson.hpp"
 
 #include <cmath>
 #include <optional>
@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/csv_report.hpp"
+#include "deixis/report/csv_report.hpp"
 
 namespace deixis::exports {
 

@@ -1,4 +1,4 @@
-#include "export/ompl.hpp"
+#include "deixis/export/ompl.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -10,9 +10,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/csv.hpp"
-#include "common/version.hpp"
-#include "report/csv_report.hpp"
+#include "deixis/common/csv.hpp"
+#include "deixis/common/version.hpp"
+#include "deixis/report/csv_report.hpp"
 
 namespace deixis::exports {
 

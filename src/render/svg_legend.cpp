@@ -1,4 +1,4 @@
-#include "render/svg_legend.hpp"
+#include "deixis/render/svg_legend.hpp"
 
 #include <regex>
 

@@ -14,8 +14,8 @@
 
 #include <gtest/gtest.h>
 
-#include "export/ompl.hpp"
-#include "store/result_store.hpp"
+#include "deixis/export/ompl.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/test_paths.hpp"
 

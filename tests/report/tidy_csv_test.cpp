@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "report/csv_report.hpp"
-#include "store/result_store.hpp"
+#include "deixis/report/csv_report.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/csv_text.hpp"
 #include "support/test_paths.hpp"

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "experiment/tasks.hpp"
-#include "load/experiment_file.hpp"
-#include "run/executor.hpp"
-#include "store/merge.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/run/executor.hpp"
+#include "deixis/store/merge.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {
