@@ -1,7 +1,8 @@
 # The HTML report's front-end files, embedded into deixis_report at build time:
 # Vega, Vega-Lite and vega-embed (pinned in web/package.json + package-lock.json,
 # installed into web/node_modules by scripts/install-deps) and the report's own
-# script and style sheet (src/report/assets/). The page works offline because
+# script and style sheet (src/report/assets/) and the page template
+# (src/report/templates/). The page works offline because
 # nothing is fetched when it is opened.
 set(DEIXIS_WEB_DIR ${CMAKE_SOURCE_DIR}/web/node_modules CACHE PATH "npm packages of web/package.json (scripts/install-deps)")
 set(deixis_web_libs
@@ -35,7 +36,8 @@ string(REGEX REPLACE ", $" "" deixis_web_versions "${deixis_web_versions}")
 set(deixis_assets
   ${deixis_web_libs}
   report_js  ${CMAKE_SOURCE_DIR}/src/report/assets/report.js
-  report_css ${CMAKE_SOURCE_DIR}/src/report/assets/report.css)
+  report_css ${CMAKE_SOURCE_DIR}/src/report/assets/report.css
+  page_html  ${CMAKE_SOURCE_DIR}/src/report/templates/page.html)
 set(deixis_assets_inputs)
 list(LENGTH deixis_assets n)
 math(EXPR last "${n} - 1")

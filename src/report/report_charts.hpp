@@ -1,0 +1,13 @@
+#pragma once
+// The data behind the report's charts and interactive parts: the JSON block
+// that report.js reads (its chart specs are there, beside the code that draws them).
+#include <nlohmann/json.hpp>
+
+#include "report/report_model.hpp"
+
+namespace deixis::report {
+
+nlohmann::json data_json(const ReportModel& m);
+nlohmann::json params_json(const ReportModel& m);  // the parameter study's rows (empty without a sweep)
+
+}  // namespace deixis::report
