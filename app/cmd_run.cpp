@@ -97,18 +97,23 @@ void print_table(const store::ResultStore& db) {
   if (swept) head += fmt::format("{:<{}}  ", "sweep_point", w_pt);
   // Existence, coverage (a range while budget_exhausted pairs are unknown) and
   // the found plans' success; budget_exhausted is counted apart from no_plan.
-  std::printf("%s%6s  %9s  %5s  %7s  %6s  %11s  %9s  %8s  %8s  %13s\n", head.c_str(), "pairs", "reachable", "found",
-              "no_plan", "budget", "unreachable", "existence", "success", "plan_ok", "coverage");
+  std::printf("%s%6s  %9s  %5s  %7s  %6s  %11s  %9s  %8s  %13s  %8s  %13s  %13s\n", head.c_str(), "pairs", "reachable",
+              "found", "no_plan", "budget", "unreachable", "existence", "success", "95% (pairs)", "feasible",
+              "95% (pairs)", "coverage");
   for (const auto& r : rows) {
     std::string line = fmt::format("{:<{}}  {:<{}}  ", r.environment, w_env, r.primitive_set, w_set);
     if (swept) line += fmt::format("{:<{}}  ", r.sweep_point, w_pt);
-    std::printf("%s%6d  %9d  %5d  %7d  %6d  %11d  %9s  %8s  %8s  %13s\n", line.c_str(), r.pairs, r.reachable_pairs,
-                r.planned_pairs, r.no_plan_pairs, r.budget_exhausted_pairs, r.unreachable_pairs,
-                report::percent(r.existence).c_str(), report::percent(r.success_rate).c_str(), report::percent(r.plan_success_rate).c_str(),
+    auto ci = [](const Interval& i) { return std::isfinite(i.lo) ? report::percent_range(i.lo, i.hi) : std::string("-"); };
+    std::printf("%s%6d  %9d  %5d  %7d  %6d  %11d  %9s  %8s  %13s  %8s  %13s  %13s\n", line.c_str(), r.pairs,
+                r.reachable_pairs, r.planned_pairs, r.no_plan_pairs, r.budget_exhausted_pairs, r.unreachable_pairs,
+                report::percent(r.existence).c_str(), report::percent(r.success_rate).c_str(), ci(r.success_ci).c_str(),
+                report::percent(r.plan_success_rate).c_str(), ci(r.plan_success_ci).c_str(),
                 report::coverage_text(r).c_str());
   }
   std::printf("(budget: pairs whose planning budget ran out, unknown; coverage low-high: unknown pairs as failures "
-              "- as successes; success: all executions; plan_ok: executions of found plans)\n");
+              "- as successes; success: all executions, pairs without a plan as failures; feasible: executions of "
+              "the pairs with a plan (reachable and planned); 95%% (pairs): a bootstrap over pairs, a pair's runs "
+              "being one cluster)\n");
 }
 
 // The run's record in the store (runs.details): what was asked for.

@@ -10,6 +10,8 @@
 
 #include "common/csv.hpp"
 #include "format/commands_json.hpp"
+#include "load/environment_file.hpp"
+#include "report/run_measures.hpp"
 
 namespace deixis::report {
 
@@ -31,7 +33,7 @@ std::string commands_text(const std::string& commands_json) {
 
 namespace {
 
-PairSummary summarize(const store::TaskRecord& t) {
+PairSummary summarize(const store::TaskRecord& t, const world::Environment* env) {
   PairSummary p;
   p.task_id = t.task_id;
   p.key = t.key;
@@ -50,6 +52,16 @@ PairSummary summarize(const store::TaskRecord& t) {
     if (e.success) ++p.successes;
     if (!std::isnan(e.spl)) p.spl_sum += e.spl;
     ++outcomes[e.outcome];
+    const RunMeasures rm = run_measures(e, t.key, t.plan.reference_length_m, env);
+    if (rm.executed && p.planned()) ++p.executions;
+    if (std::isfinite(rm.soft_spl)) {
+      p.soft_spl_sum += rm.soft_spl;
+      ++p.soft_spl_n;
+    }
+    if (std::isfinite(rm.goal_distance_m)) {
+      p.goal_distance_sum += rm.goal_distance_m;
+      ++p.goal_distance_n;
+    }
   }
   p.outcomes.assign(outcomes.begin(), outcomes.end());
   return p;
@@ -77,11 +89,28 @@ void episode_rows(const store::TaskRecord& t, std::ostream& out) {
 
 }  // namespace
 
-PairSummary pair_summary(const store::TaskRecord& t) { return summarize(t); }
+PairSummary pair_summary(const store::TaskRecord& t, const world::Environment* env) { return summarize(t, env); }
+
+namespace {
+// The stored environment files, loaded (those that do not load are left out).
+std::map<std::string, world::Environment> stored_environments(const store::ResultStore& s) {
+  std::map<std::string, world::Environment> out;
+  for (const auto& f : s.environments()) {
+    auto check = load::check_environment_text(f.yaml, f.name + ".yaml");
+    if (check.env) out.emplace(f.name, std::move(*check.env));
+  }
+  return out;
+}
+const world::Environment* env_of(const std::map<std::string, world::Environment>& envs, const std::string& name) {
+  auto it = envs.find(name);
+  return it == envs.end() ? nullptr : &it->second;
+}
+}  // namespace
 
 std::vector<PairSummary> pair_summaries(const store::ResultStore& s) {
   std::vector<PairSummary> out;
-  s.for_each_task([&out](const store::TaskRecord& t) { out.push_back(summarize(t)); });
+  const auto envs = stored_environments(s);
+  s.for_each_task([&](const store::TaskRecord& t) { out.push_back(summarize(t, env_of(envs, t.key.environment))); });
   return out;
 }
 
@@ -90,6 +119,9 @@ std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
   std::map<Group, CoverageRow> groups;
   std::map<Group, double> spl;
   std::map<Group, std::vector<std::pair<std::int64_t, std::int64_t>>> found_runs;  // per found pair: (successes, runs)
+  std::map<Group, std::vector<std::pair<std::int64_t, std::int64_t>>> all_runs;    // per pair: (successes, runs)
+  std::map<Group, std::vector<std::pair<double, std::int64_t>>> spl_runs, soft_runs, dist_runs;  // per pair: (sum, n)
+  std::map<Group, std::pair<double, std::int64_t>> soft, dist;
   for (const auto& p : pairs) {
     const Group g{p.key.experiment, p.key.environment, p.key.primitive_set, p.key.sweep_point};
     auto& r = groups[g];
@@ -113,7 +145,16 @@ std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
     if (p.plan_status == "error" || p.plan_status == "crashed" || p.task_status != "done") ++r.failed_pairs;
     r.episodes += p.repetitions;
     r.successes += p.successes;
+    r.executions += p.executions;
     spl[g] += p.spl_sum;
+    all_runs[g].emplace_back(p.successes, p.repetitions);
+    spl_runs[g].emplace_back(p.spl_sum, p.repetitions);
+    soft_runs[g].emplace_back(p.soft_spl_sum, p.soft_spl_n);
+    dist_runs[g].emplace_back(p.goal_distance_sum, p.goal_distance_n);
+    soft[g].first += p.soft_spl_sum;
+    soft[g].second += p.soft_spl_n;
+    dist[g].first += p.goal_distance_sum;
+    dist[g].second += p.goal_distance_n;
   }
   std::vector<CoverageRow> out;
   for (auto& [g, r] : groups) {
@@ -126,6 +167,12 @@ std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
     r.coverage_low_ci = wilson(r.successful_pairs, r.reachable_pairs);
     r.plan_success_rate = ratio(static_cast<double>(r.found_successes), static_cast<double>(r.found_episodes));
     r.plan_success_ci = cluster_bootstrap(found_runs[g]);
+    r.success_ci = cluster_bootstrap(all_runs[g]);
+    r.mean_spl_ci = cluster_bootstrap_mean(spl_runs[g]);
+    r.mean_soft_spl = ratio(soft[g].first, static_cast<double>(soft[g].second));
+    r.mean_soft_spl_ci = cluster_bootstrap_mean(soft_runs[g]);
+    r.mean_goal_distance_m = ratio(dist[g].first, static_cast<double>(dist[g].second));
+    r.goal_distance_ci = cluster_bootstrap_mean(dist_runs[g]);
     out.push_back(r);
   }
   return out;
@@ -192,7 +239,10 @@ std::string coverage_csv(const std::vector<CoverageRow>& rows) {
                              "mean_spl", "found_pairs", "no_plan_pairs", "budget_exhausted_pairs", "unreachable_pairs",
                              "no_visible_landmark_pairs", "failed_pairs", "covered_pairs", "existence",
                              "coverage_low", "coverage_high", "found_episodes", "found_successes",
-                             "plan_success_rate", "plan_success_lo", "plan_success_hi"});
+                             "plan_success_rate", "plan_success_lo", "plan_success_hi", "success_rate_lo",
+                             "success_rate_hi", "executions", "mean_spl_lo", "mean_spl_hi", "mean_soft_spl",
+                             "mean_soft_spl_lo", "mean_soft_spl_hi", "mean_goal_distance_m", "goal_distance_lo_m",
+                             "goal_distance_hi_m"});
   for (const auto& r : rows)
     out += csv_row({r.experiment, r.environment, r.primitive_set, r.sweep_point, std::to_string(r.pairs),
                     std::to_string(r.reachable_pairs), std::to_string(r.planned_pairs),
@@ -203,7 +253,10 @@ std::string coverage_csv(const std::vector<CoverageRow>& rows) {
                     std::to_string(r.failed_pairs), std::to_string(r.successful_pairs), value(r.existence),
                     value(r.coverage_low), value(r.coverage_high), std::to_string(r.found_episodes),
                     std::to_string(r.found_successes), value(r.plan_success_rate), value(r.plan_success_ci.lo),
-                    value(r.plan_success_ci.hi)});
+                    value(r.plan_success_ci.hi), value(r.success_ci.lo), value(r.success_ci.hi),
+                    std::to_string(r.executions), value(r.mean_spl_ci.lo), value(r.mean_spl_ci.hi),
+                    value(r.mean_soft_spl), value(r.mean_soft_spl_ci.lo), value(r.mean_soft_spl_ci.hi),
+                    value(r.mean_goal_distance_m), value(r.goal_distance_ci.lo), value(r.goal_distance_ci.hi)});
   return out;
 }
 
@@ -213,9 +266,10 @@ std::vector<std::pair<std::string, std::string>> csv_files(const store::ResultSt
   std::ostringstream episodes;
   episodes << episodes_header();
   std::vector<PairSummary> pairs;
+  const auto envs = stored_environments(s);
   s.for_each_task([&](const store::TaskRecord& t) {
     episode_rows(t, episodes);
-    pairs.push_back(summarize(t));
+    pairs.push_back(summarize(t, env_of(envs, t.key.environment)));
   });
   return {{"episodes.csv", episodes.str()},
           {"tasks.csv", tasks_csv(pairs)},

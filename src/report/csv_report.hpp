@@ -14,6 +14,7 @@
 #include "report/stats.hpp"
 #include "store/records.hpp"
 #include "store/result_store.hpp"
+#include "world/environment.hpp"
 
 namespace deixis::report {
 
@@ -32,6 +33,12 @@ struct PairSummary {
   int repetitions = 0;      // episodes stored
   int successes = 0;
   double spl_sum = 0;       // sum of SPL over its episodes
+  // Habitat's measures (report/run_measures.hpp); rows that never executed count 0 in the SoftSPL sum.
+  int executions = 0;           // episodes in which the plan ran
+  double soft_spl_sum = 0;      // over its episodes with a SoftSPL
+  int soft_spl_n = 0;
+  double goal_distance_sum = 0; // m, d_T over its executions with a known goal
+  int goal_distance_n = 0;
   std::vector<std::pair<std::string, int>> outcomes;  // outcome -> episodes, sorted by outcome
   store::PlanInfo plan;     // every planning figure as stored (costs, budget, validation)
 
@@ -73,6 +80,15 @@ struct CoverageRow {
   double plan_success_rate = std::numeric_limits<double>::quiet_NaN();
   Interval plan_success_ci{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
   Interval coverage_low_ci{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};  // Wilson over pairs
+  // The success rate over all executions with a 95% interval over pairs as
+  // clusters (a pair's runs share one plan: not independent).
+  Interval success_ci{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  Interval mean_spl_ci{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  std::int64_t executions = 0;  // episodes in which a plan ran (pairs without a plan never execute)
+  double mean_soft_spl = std::numeric_limits<double>::quiet_NaN();  // over episodes, 0 where nothing ran
+  Interval mean_soft_spl_ci{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+  double mean_goal_distance_m = std::numeric_limits<double>::quiet_NaN();  // d_T over executions, m
+  Interval goal_distance_ci{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
 };
 
 // A rate as "40.0%" (`decimals` after the point); `undefined` when it is not finite.
@@ -88,7 +104,8 @@ std::string coverage_text(const CoverageRow& r, int decimals = 1, std::string_vi
 // "P:L;P:L1+L2"; text that is not such JSON is returned unchanged.
 std::string commands_text(const std::string& commands_json);
 
-PairSummary pair_summary(const store::TaskRecord& t);  // one task (its episodes must be loaded)
+// One task (its episodes must be loaded); `env` (may be null) gives SoftSPL and the distance to the goal.
+PairSummary pair_summary(const store::TaskRecord& t, const world::Environment* env = nullptr);
 std::vector<PairSummary> pair_summaries(const store::ResultStore& s);  // task-identity order
 std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs);  // sorted by group
 std::vector<CoverageRow> coverage_rows(const store::ResultStore& s);

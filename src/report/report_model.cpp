@@ -9,6 +9,7 @@
 
 #include "format/commands_json.hpp"
 #include "load/environment_file.hpp"
+#include "report/run_measures.hpp"
 
 namespace deixis::report {
 
@@ -75,44 +76,28 @@ bool value_less(const json& a, const json& b) {
 
 double finite_or_nan(double v) { return std::isfinite(v) ? v : kNaN; }
 
-// Outcomes of the simulator: the plan ran. Anything else (a plan status,
-// error, crashed) is a row of a pair that never executed.
-bool executed_outcome(const std::string& o) {
-  return o == "reached" || o == "missed_goal" || o == "collision" || o == "target_lost" || o == "stuck" ||
-         o == "timeout";
-}
-
-RunData run_data(const store::EpisodeRow& e, const TaskData& d, const std::optional<world::Environment>& env) {
+RunData run_data(const store::EpisodeRow& e, const TaskData& d, const world::Environment* env) {
   RunData r;
   r.rep = e.repetition;
   r.seed = e.seed;
   r.success = e.success;
   r.outcome = e.outcome;
   r.detail = e.detail;
-  r.executed = d.p.planned() && d.p.task_status == "done" && executed_outcome(e.outcome);
+  const RunMeasures rm = run_measures(e, d.p.key, d.p.reference_length_m, env);
+  r.executed = rm.executed && d.p.planned() && d.p.task_status == "done";
   r.commands_issued = e.commands_issued;
   r.commands_completed = e.commands_completed;
   const double l = e.reference_length_m >= 0 ? e.reference_length_m : d.p.reference_length_m;
   r.ref_m = l >= 0 ? l : kNaN;
+  r.spl = rm.spl;
+  r.soft_spl = rm.soft_spl;
   if (!r.executed) return r;  // no path, time or clearance: nothing ran
+  r.goal_distance_m = rm.goal_distance_m;
   r.path_m = finite_or_nan(e.path_length_m);
   r.time_s = finite_or_nan(e.sim_time_s);
   r.clearance_m = finite_or_nan(e.min_clearance_m);
   r.final_x = e.final_x;
   r.final_y = e.final_y;
-  const double p = r.path_m;
-  const double eff = std::isfinite(l) && l > 0 && std::isfinite(p) ? l / std::max(p, l) : kNaN;
-  r.spl = std::isfinite(e.spl) ? e.spl : (std::isfinite(eff) ? (e.success ? eff : 0.0) : kNaN);
-  // d_T and d_0 straight-line (the store has no geodesic distance of a run's end).
-  if (env) {
-    const auto* g = env->find_goal(d.p.key.goal);
-    const auto* s = env->find_start(d.p.key.start);
-    if (g) r.goal_distance_m = std::hypot(e.final_x - g->at.x(), e.final_y - g->at.y());
-    if (g && s && std::isfinite(eff)) {
-      const double d0 = std::hypot(s->at.x() - g->at.x(), s->at.y() - g->at.y());
-      if (d0 > 0) r.soft_spl = std::clamp((1.0 - r.goal_distance_m / d0) * eff, 0.0, 1.0);
-    }
-  }
   return r;
 }
 
@@ -272,17 +257,17 @@ ReportModel gather_model(const store::ResultStore& db, const HtmlReportOptions& 
   std::vector<std::string> point_texts;
   db.for_each_task(
       [&](const store::TaskRecord& t) {
+        auto env_it = m.envs.find(t.key.environment);
+        const world::Environment* env =
+            env_it == m.envs.end() || !env_it->second.env ? nullptr : &*env_it->second.env;
         TaskData d;
-        d.p = pair_summary(t);
+        d.p = pair_summary(t, env);
         d.commands = parse_commands(t.plan.commands);
         if (!point_index.count(t.key.sweep_point)) {
           point_index[t.key.sweep_point] = static_cast<int>(point_texts.size());
           point_texts.push_back(t.key.sweep_point);
         }
         d.sweep = point_index[t.key.sweep_point];
-        auto env_it = m.envs.find(t.key.environment);
-        static const std::optional<world::Environment> no_env;
-        const auto& env = env_it == m.envs.end() ? no_env : env_it->second.env;
         for (const auto& e : t.episodes) {
           if (!e.success && d.failure_detail.empty()) d.failure_detail = e.outcome + (e.detail.empty() ? "" : ": " + e.detail);
           const double spl = std::isfinite(e.spl) ? e.spl : 0.0;

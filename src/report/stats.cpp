@@ -84,4 +84,35 @@ Interval cluster_bootstrap(const std::vector<std::pair<std::int64_t, std::int64_
   return {at(0.025), at(0.975)};
 }
 
+Interval cluster_bootstrap_mean(const std::vector<std::pair<double, std::int64_t>>& clusters, int resamples,
+                                std::uint64_t seed) {
+  std::vector<std::pair<double, std::int64_t>> c;
+  for (const auto& sn : clusters)
+    if (sn.second > 0 && std::isfinite(sn.first)) c.push_back(sn);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (c.size() < 2) return {nan, nan};
+  Rng rng(seed);
+  const auto n = static_cast<std::uint64_t>(c.size());
+  std::vector<double> means;
+  means.reserve(static_cast<std::size_t>(std::max(resamples, 1)));
+  for (int b = 0; b < std::max(resamples, 1); ++b) {
+    double sum = 0;
+    std::int64_t m = 0;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const auto j = static_cast<std::size_t>((static_cast<unsigned __int128>(rng.next_u64()) * n) >> 64);
+      sum += c[j].first;
+      m += c[j].second;
+    }
+    means.push_back(sum / static_cast<double>(m));
+  }
+  std::sort(means.begin(), means.end());
+  auto at = [&means](double q) {
+    const double pos = q * static_cast<double>(means.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const auto hi = std::min(means.size() - 1, lo + 1);
+    return means[lo] + (means[hi] - means[lo]) * (pos - static_cast<double>(lo));
+  };
+  return {at(0.025), at(0.975)};
+}
+
 }  // namespace deixis::report

@@ -43,4 +43,10 @@ Interval paired_difference(std::int64_t lost, std::int64_t gained, std::int64_t 
 Interval cluster_bootstrap(const std::vector<std::pair<std::int64_t, std::int64_t>>& clusters, int resamples = 2000,
                            std::uint64_t seed = 0x6465697869730001ULL);
 
+// The same for a mean of per-run values (SPL, SoftSPL, distance to goal):
+// clusters are (sum of the values, runs). Fewer than two clusters: NaN, NaN
+// (no spread between clusters to resample).
+Interval cluster_bootstrap_mean(const std::vector<std::pair<double, std::int64_t>>& clusters, int resamples = 2000,
+                                std::uint64_t seed = 0x6465697869730002ULL);
+
 }  // namespace deixis::report

@@ -157,12 +157,12 @@ TEST_F(RunCommand, SummaryShowsUnknownPairsApartAndCoverageAsARange) {
   std::istringstream in(line);
   std::vector<std::string> f;
   for (std::string w; in >> w;) f.push_back(w);
-  // environment set pairs reachable found no_plan budget unreachable existence success plan_ok coverage
-  ASSERT_EQ(f.size(), 12u) << line;
+  // environment set pairs reachable found no_plan budget unreachable existence success ci feasible ci coverage
+  ASSERT_EQ(f.size(), 14u) << line;
   EXPECT_EQ(f[4], "1") << line;  // found
   EXPECT_EQ(f[5], "0") << line;  // no_plan: none proved
   EXPECT_EQ(f[6], "1") << line;  // budget_exhausted: its own count
-  EXPECT_EQ(f[11], "50.0-100.0%") << line;
+  EXPECT_EQ(f[13], "50.0-100.0%") << line;
 }
 
 TEST_F(RunCommand, ThreadCountDoesNotChangeEpisodes) {

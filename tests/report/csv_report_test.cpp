@@ -1,5 +1,6 @@
 // CSV tables from hand-built stores: quoting, determinism, coverage arithmetic.
 #include <cmath>
+#include <algorithm>
 
 #include <gtest/gtest.h>
 
@@ -162,16 +163,44 @@ TEST(Coverage, ArithmeticOnAHandBuiltStore) {
   // The first 13 columns are the original contract; the measures follow
   // (found, no_plan, budget_exhausted, unreachable, no_visible_landmark,
   // failed, covered, existence, coverage low/high, found episodes/successes,
-  // plan success with its cluster interval; one found pair: its Wilson interval).
-  EXPECT_EQ(csv,
+  // plan success with its cluster interval; one found pair: its Wilson interval),
+  // then the honest-metrics columns checked below.
+  const auto table = test::parse_csv(csv);
+  ASSERT_EQ(table.size(), 4u);
+  auto first28 = [](std::vector<std::string> row) {
+    row.resize(28);
+    std::string out;
+    for (const auto& f : row) out += (out.empty() ? "" : ",") + f;
+    return out;
+  };
+  EXPECT_EQ(first28(table[0]),
             "experiment,environment,primitive_set,sweep_point,pairs,reachable_pairs,planned_pairs,successful_pairs,"
             "episodes,successes,success_rate,coverage,mean_spl,found_pairs,no_plan_pairs,budget_exhausted_pairs,"
             "unreachable_pairs,no_visible_landmark_pairs,failed_pairs,covered_pairs,existence,coverage_low,"
-            "coverage_high,found_episodes,found_successes,plan_success_rate,plan_success_lo,plan_success_hi\n"
-            "unit,hall,paper,{},1,1,1,1,2,2,1,1,0.875,1,0,0,0,0,0,1,1,1,1,2,2,1," + num(wilson(2, 2).lo) + ",1\n"
-            "unit,room,approach_only,{},1,0,0,0,3,0,0,,0,0,0,0,1,0,0,0,,,,0,0,,,\n"
-            "unit,room,paper,{},6,5,3,1,16,5,0.3125,0.2,0.2734375,3,1,0,1,0,1,1,0.6,0.2,0.2,10,5,0.5," +
-                num(1.0 / 3) + "," + num(2.0 / 3) + "\n");
+            "coverage_high,found_episodes,found_successes,plan_success_rate,plan_success_lo,plan_success_hi");
+  EXPECT_EQ(first28(table[1]), "unit,hall,paper,{},1,1,1,1,2,2,1,1,0.875,1,0,0,0,0,0,1,1,1,1,2,2,1," + num(wilson(2, 2).lo) + ",1");
+  EXPECT_EQ(first28(table[2]), "unit,room,approach_only,{},1,0,0,0,3,0,0,,0,0,0,0,1,0,0,0,,,,0,0,,,");
+  EXPECT_EQ(first28(table[3]), "unit,room,paper,{},6,5,3,1,16,5,0.3125,0.2,0.2734375,3,1,0,1,0,1,1,0.6,0.2,0.2,10,5,0.5," +
+                                   num(1.0 / 3) + "," + num(2.0 / 3));
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(table[0].begin(), table[0].end(), name);
+    EXPECT_NE(it, table[0].end()) << name;
+    return static_cast<std::size_t>(it - table[0].begin());
+  };
+  // Executions: only the found plans ran (10 runs); the unreachable and no_plan pairs' rows did not.
+  EXPECT_EQ(table[3][col("executions")], "10");
+  EXPECT_EQ(table[2][col("executions")], "0");
+  // The success rate over all runs with an interval over pairs (clusters), around 5/16.
+  const double lo = std::stod(table[3][col("success_rate_lo")]), hi = std::stod(table[3][col("success_rate_hi")]);
+  EXPECT_LE(lo, 5.0 / 16);
+  EXPECT_GE(hi, 5.0 / 16);
+  EXPECT_LT(hi - lo, 1.0);
+  // One pair: its Wilson interval; no environment file stored: no SoftSPL or distance (empty cells).
+  EXPECT_EQ(table[1][col("success_rate_lo")], num(wilson(2, 2).lo));
+  EXPECT_EQ(table[1][col("mean_goal_distance_m")], "");
+  for (const auto* c : {"mean_spl_lo", "mean_spl_hi", "mean_soft_spl", "mean_soft_spl_lo", "mean_soft_spl_hi",
+                        "goal_distance_lo_m", "goal_distance_hi_m"})
+    EXPECT_LT(col(c), table[0].size());
 
   // The error task shows in tasks.csv (it has no episode rows).
   const auto tasks = test::parse_csv(tasks_csv(pair_summaries(s)));
