@@ -25,8 +25,31 @@ struct SvgMapOptions {
   double width_px = 900;  // the drawing is scaled to this width
   bool labels = true;     // landmark / start / goal labels as text
   bool standalone = true; // include the XML prolog
-  bool fit_labels = false; // landmark labels in the right part of the map end at the mark (stay inside the drawing)
+  bool fit_labels = false; // kept for callers; every label is placed inside the drawing now
 };
+
+// Where the labels of starts, goals and landmarks go: beside their mark,
+// inside the drawing and clear of every other label and mark, moved out
+// along a leader line when there is no room nearby. Starts and goals are
+// placed first. A label with no room anywhere is left off the map (its mark
+// keeps the name as a hover title); `unplaced` lists those.
+struct LabelBox {
+  double x0, y0, x1, y1;  // px, the drawing's frame (y down)
+};
+struct PlacedLabel {
+  std::string kind;  // start | goal | landmark
+  std::string id, text;
+  double anchor_x, anchor_y;  // px, the mark
+  LabelBox box;
+  bool leader = false;  // drawn with a line to its mark
+};
+struct LabelLayout {
+  double width = 0, height = 0;  // the drawing's size, px
+  double font_px = 0;
+  std::vector<PlacedLabel> placed;
+  std::vector<PlacedLabel> unplaced;  // box undefined
+};
+LabelLayout label_layout(const world::Environment& env, const SvgMapOptions& opt = {});
 
 std::string xml_escape(std::string_view s);
 std::string svg_map(const world::Environment& env, const SvgMapOptions& opt = {},
