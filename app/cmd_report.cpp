@@ -1,8 +1,10 @@
-// deixis report DB --out DIR: the tables, meta.json and the HTML page (index.html) of a result set.
+// deixis report DB --out DIR: the tables, meta.json and the HTML pages (index.html, env-*.html) of a result set.
 #include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
 #include <unistd.h>
+
+#include <algorithm>
 
 #include <cerrno>
 #include <cstdio>
@@ -186,7 +188,10 @@ void add_report(CLI::App& app, int& exit_code) {
     // Everything is computed before anything is written.
     auto files = report::csv_files(db);
     files.emplace_back("meta.json", report::meta_json(db).dump(2) + "\n");
-    files.emplace_back("index.html", report::html_report(db));
+    // index.html last: the path printed last is the one to open.
+    auto pages = report::html_pages(db);
+    std::rotate(pages.begin(), pages.begin() + 1, pages.end());
+    for (auto& p : pages) files.emplace_back(p.file, std::move(p.html));
     for (const auto& path : write_all(a->out, files)) std::printf("%s\n", path.c_str());
     exit_code = 0;
   });

@@ -64,6 +64,18 @@ std::string paths_svg(const Frame& f, double s, const std::vector<SvgPath>& path
       if (i < p.marker_titles.size()) o += fmt::format("<title>{}</title>", xml_escape(p.marker_titles[i]));
       o += "</circle>";
     }
+    if (p.failure) {
+      const double x = f.X(p.failure->x()), y = f.Y(p.failure->y()), r = 7;
+      o += fmt::format("<g class=\"failure-point\"><path d=\"M{0:.1f},{1:.1f}L{2:.1f},{3:.1f}M{0:.1f},{3:.1f}L{2:.1f},{1:.1f}\" "
+                       "stroke=\"#fff\" stroke-width=\"6\"/><path d=\"M{0:.1f},{1:.1f}L{2:.1f},{3:.1f}M{0:.1f},{3:.1f}"
+                       "L{2:.1f},{1:.1f}\" stroke=\"#d55e00\" stroke-width=\"3\"/>",
+                       x - r, y - r, x + r, y + r);
+      if (!p.failure_label.empty())
+        o += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" fill=\"#a33f00\" font-weight=\"bold\" stroke=\"#fff\" "
+                         "stroke-width=\"3\" paint-order=\"stroke\">{}</text>",
+                         x + r + 3, y - r, xml_escape(p.failure_label));
+      o += fmt::format("<title>{}</title></g>", xml_escape(p.failure_title));
+    }
     o += "</g>\n";
   }
   return o;

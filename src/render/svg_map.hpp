@@ -1,6 +1,7 @@
 #pragma once
 // SVG drawings of an environment (walls, obstacles, landmarks, starts, goals)
 // with optional paths on top. Every name and label is XML-escaped.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,9 @@ struct SvgPath {
   std::vector<world::Vec2> poses_xy;  // robot outlines drawn at intervals
   std::vector<double> poses_heading;  // rad
   double robot_radius = 0.0;          // m, 0 = no outlines
+  // Where a failed run ended (a vermillion cross, used for nothing else), its outcome beside it.
+  std::optional<world::Vec2> failure;
+  std::string failure_title, failure_label;
 };
 
 struct SvgMapOptions {

@@ -1,6 +1,7 @@
 #include "report/html_report.hpp"
 
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "common/version.hpp"
@@ -57,14 +58,32 @@ std::string page(const ReportModel& m, const std::string& title, const std::stri
 
 }  // namespace
 
-std::string html_report(const store::ResultStore& db, const HtmlReportOptions& opt) {
+std::vector<HtmlPage> html_pages(const store::ResultStore& db, const HtmlReportOptions& opt) {
   const ReportModel m = gather_model(db, opt);
+  std::vector<HtmlPage> out;
   std::string body;
-  body.reserve(4 << 20);
-  for (auto* section : {header_html, summary_html, environments_html, catalog_html, failures_html, costs_html,
-                        paired_html, params_html, drilldown_html})
+  body.reserve(1 << 20);
+  body += header_html(m, nullptr);
+  for (auto* section : {summary_html, env_list_html, catalog_html, distributions_html, costs_html, paired_html, params_html})
     body += section(m);
-  return page(m, m.meta.name, body, data_json(m));
+  // Failures after the catalog question, as before.
+  const auto at = body.find("<section id=\"distributions\">");
+  body.insert(at == std::string::npos ? body.size() : at, failures_html(m, nullptr));
+  out.push_back({"index.html", page(m, m.meta.name, body, index_data(m))});
+  for (const auto& env : m.env_order) {
+    const PageIndex pg = page_index(m, env);
+    std::string b = header_html(m, &pg);
+    b += environment_html(m, pg);
+    b += pairs_html(m, pg);
+    b += failures_html(m, &pg);
+    b += drilldown_html(m, pg);
+    out.push_back({m.env_files.at(env), page(m, m.meta.name + " · " + env, b, env_data(m, pg))});
+  }
+  return out;
+}
+
+std::string html_report(const store::ResultStore& db, const HtmlReportOptions& opt) {
+  return html_pages(db, opt).front().html;
 }
 
 json meta_json(const store::ResultStore& db) {

@@ -6,6 +6,7 @@
 // and description is escaped (docs/reports.md).
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,13 +15,21 @@
 namespace deixis::report {
 
 struct HtmlReportOptions {
-  std::size_t max_traces = 600;         // traced episodes embedded for paths and drill-down (first in task order)
+  std::size_t max_traces = 600;         // traced episodes per environment page (first in task order; the rest: `deixis trace`)
   std::size_t max_series_points = 300;  // samples per embedded time series (evenly thinned)
   std::size_t max_path_points = 250;    // vertices per executed path drawn on a map
   double map_width_px = 540;            // widest map; tall environments are drawn narrower
 };
 
-// The page. Reads the store in one pass (one read transaction).
+// The report's pages: index.html (the whole result set) and one page per
+// environment (map, matrices, pair comparison, failures, drill-down), each
+// self-contained, linked to each other. Reads the store in one pass.
+struct HtmlPage {
+  std::string file;  // index.html, env-NAME.html
+  std::string html;
+};
+std::vector<HtmlPage> html_pages(const store::ResultStore& db, const HtmlReportOptions& opt = {});
+// index.html alone.
 std::string html_report(const store::ResultStore& db, const HtmlReportOptions& opt = {});
 
 // What a result set is (experiment, config, code version, host, dates, runs,

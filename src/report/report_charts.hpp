@@ -7,7 +7,8 @@
 
 namespace deixis::report {
 
-nlohmann::json data_json(const ReportModel& m);
+nlohmann::json index_data(const ReportModel& m);
+nlohmann::json env_data(const ReportModel& m, const PageIndex& page);
 nlohmann::json params_json(const ReportModel& m);  // the parameter study's rows (empty without a sweep)
 
 }  // namespace deixis::report

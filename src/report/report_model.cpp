@@ -1,6 +1,7 @@
 #include "report/report_model.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iterator>
 #include <set>
@@ -17,9 +18,11 @@ namespace {
 
 using json = nlohmann::json;
 
-// Tableau 10, the Vega default: the same colour names a primitive set on maps and charts.
-constexpr const char* kPalette[] = {"#4c78a8", "#f58518", "#54a24b", "#e45756", "#72b7b2",
-                                    "#eeca3b", "#b279a2", "#ff9da6", "#9d755d", "#bab0ac"};
+// Colour-blind-safe categorical colours (Okabe & Ito 2008; then Tol's muted
+// scheme), one per primitive set on maps and charts. Vermillion (#d55e00) is
+// kept out: it marks failure points only.
+constexpr const char* kPalette[] = {"#0072b2", "#e69f00", "#009e73", "#cc79a7", "#56b4e9",
+                                    "#332288", "#999933", "#882255", "#44aa99", "#000000"};
 
 // Evenly thinned indices 0..n-1 (first and last kept).
 std::vector<std::size_t> thin(std::size_t n, std::size_t max_points) {
@@ -116,14 +119,18 @@ std::string value_text(const json& v) {
 }
 
 std::string rate_colour(double r) {
-  // Red (0) - yellow (0.5) - green (1).
+  // Viridis (dark purple 0 through teal to yellow 1): ordered in lightness,
+  // readable with any colour vision; cell text is dark with a light halo.
   struct C {
     double r, g, b;
   };
-  const C lo{215, 48, 39}, mid{254, 224, 139}, hi{26, 152, 80};
-  const C a = r < 0.5 ? lo : mid, b = r < 0.5 ? mid : hi;
-  const double t = r < 0.5 ? r / 0.5 : (r - 0.5) / 0.5;
-  auto mix = [t](double x, double y) { return static_cast<int>(std::lround(x + (y - x) * t)); };
+  static const C stops[] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  r = std::clamp(std::isfinite(r) ? r : 0.0, 0.0, 1.0);
+  const double x = r * 4;
+  const int i = std::min(3, static_cast<int>(x));
+  const double t = x - i;
+  auto mix = [t](double a, double b) { return static_cast<int>(std::lround(a + (b - a) * t)); };
+  const C a = stops[i], b = stops[i + 1];
   return fmt::format("#{:02x}{:02x}{:02x}", mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b));
 }
 
@@ -228,6 +235,45 @@ const RunData* ReportModel::run(const TraceData& tr) const {
   return nullptr;
 }
 
+PageIndex page_index(const ReportModel& m, const std::string& env) {
+  PageIndex p;
+  p.env = env;
+  for (std::size_t i = 0; i < m.tasks.size(); ++i)
+    if (m.tasks[i].p.key.environment == env) {
+      p.task_local[static_cast<int>(i)] = static_cast<int>(p.tasks.size());
+      p.tasks.push_back(static_cast<int>(i));
+    }
+  for (std::size_t i = 0; i < m.traces.size(); ++i)
+    if (m.tasks[m.traces[i].task].p.key.environment == env) {
+      p.trace_local[static_cast<int>(i)] = static_cast<int>(p.traces.size());
+      p.traces.push_back(static_cast<int>(i));
+    }
+  return p;
+}
+
+bool contains_set(const ReportModel& m, const std::string& large, const std::string& small) {
+  if (large == small) return false;
+  auto a = m.info.set_primitives.find(large), b = m.info.set_primitives.find(small);
+  if (a == m.info.set_primitives.end() || b == m.info.set_primitives.end()) return false;
+  const std::set<std::string> big(a->second.begin(), a->second.end());
+  for (const auto& p : b->second)
+    if (!big.count(p)) return false;
+  return a->second.size() > b->second.size() || big.size() > b->second.size();
+}
+
+std::vector<WorsePair> worse_pairs(const ReportModel& m) {
+  std::vector<WorsePair> out;
+  for (const auto& [key, ids] : m.pairs_by_ends())
+    for (int a : ids)
+      for (int b : ids) {
+        const auto& s = m.tasks[a].p;
+        const auto& l = m.tasks[b].p;
+        if (s.covered() && !l.covered() && l.reachable() && contains_set(m, l.key.primitive_set, s.key.primitive_set))
+          out.push_back({a, b});
+      }
+  return out;
+}
+
 // Long (about 110 lines): the report's one streaming pass over the store
 // (tasks stream by once, traces thinned as they come), then the orderings.
 ReportModel gather_model(const store::ResultStore& db, const HtmlReportOptions& opt) {
@@ -255,6 +301,7 @@ ReportModel gather_model(const store::ResultStore& db, const HtmlReportOptions& 
 
   std::map<std::string, int> point_index;
   std::vector<std::string> point_texts;
+  std::map<std::string, std::size_t> traces_in;  // per environment (each has its own page)
   db.for_each_task(
       [&](const store::TaskRecord& t) {
         auto env_it = m.envs.find(t.key.environment);
@@ -278,7 +325,7 @@ ReportModel gather_model(const store::ResultStore& db, const HtmlReportOptions& 
         }
         const int task_index = static_cast<int>(m.tasks.size());
         for (const auto& [rep, pts] : t.traces) {
-          if (m.traces.size() >= opt.max_traces) {
+          if (traces_in[t.key.environment]++ >= opt.max_traces) {
             ++m.traces_skipped;
             continue;
           }
@@ -378,9 +425,19 @@ ReportModel gather_model(const store::ResultStore& db, const HtmlReportOptions& 
   });
   for (std::size_t i = 0; i < m.sets.size(); ++i) m.set_colours[m.sets[i]] = kPalette[i % std::size(kPalette)];
 
-  std::set<std::string> env_seen;
+  std::set<std::string> env_seen, files;
   for (const auto& t : m.tasks)
     if (env_seen.insert(t.p.key.environment).second) m.env_order.push_back(t.p.key.environment);
+  // File names from the names, kept to [A-Za-z0-9_-] (names come from YAML files).
+  for (const auto& env : m.env_order) {
+    std::string slug;
+    for (char c : env) slug += std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' ? c : '_';
+    if (slug.size() > 60) slug.resize(60);
+    std::string file = "env-" + slug + ".html";
+    for (int k = 2; files.count(file); ++k) file = fmt::format("env-{}-{}.html", slug, k);
+    files.insert(file);
+    m.env_files[env] = file;
+  }
   return m;
 }
 

@@ -113,6 +113,7 @@ struct ReportModel {
   bool variants = false;
   std::vector<std::string> env_order;  // as the tasks come
   std::map<std::string, EnvData> envs;
+  std::map<std::string, std::string> env_files;  // environment -> its page's file name
 
   bool swept() const { return points.size() > 1 || (points.size() == 1 && points[0].text != "{}"); }
   int set_rank(const std::string& s) const;
@@ -127,6 +128,22 @@ struct ReportModel {
   std::map<PairKey, std::vector<int>> pairs_by_ends() const;
   const RunData* run(const TraceData& tr) const;  // the execution a trace belongs to
 };
+
+// One environment's page: its tasks and traces, numbered from 0 on the page.
+struct PageIndex {
+  std::string env;
+  std::vector<int> tasks, traces;  // model indices, in model order
+  std::map<int, int> task_local, trace_local;
+};
+PageIndex page_index(const ReportModel& m, const std::string& env);
+
+// A pair covered by a primitive set and not by a larger set containing it
+// (the design says a larger set never does worse: each is a finding).
+struct WorsePair {
+  int small = 0, large = 0;  // task indices
+};
+std::vector<WorsePair> worse_pairs(const ReportModel& m);
+bool contains_set(const ReportModel& m, const std::string& large, const std::string& small);
 
 // The one pass over the store (one read transaction).
 ReportModel gather_model(const store::ResultStore& db, const HtmlReportOptions& opt);

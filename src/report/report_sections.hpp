@@ -9,14 +9,20 @@
 
 namespace deixis::report {
 
-std::string header_html(const ReportModel& m);
+// `page`: an environment's page; null: the index.
+std::string header_html(const ReportModel& m, const PageIndex* page);
+// The index.
 std::string summary_html(const ReportModel& m);
-std::string environments_html(const ReportModel& m);
+std::string env_list_html(const ReportModel& m);
 std::string catalog_html(const ReportModel& m);
-std::string failures_html(const ReportModel& m);
+std::string failures_html(const ReportModel& m, const PageIndex* page);  // also on environment pages
+std::string distributions_html(const ReportModel& m);
 std::string costs_html(const ReportModel& m);
 std::string paired_html(const ReportModel& m);
 std::string params_html(const ReportModel& m);
-std::string drilldown_html(const ReportModel& m);
+// An environment's page.
+std::string environment_html(const ReportModel& m, const PageIndex& page);
+std::string pairs_html(const ReportModel& m, const PageIndex& page);
+std::string drilldown_html(const ReportModel& m, const PageIndex& page);
 
 }  // namespace deixis::report

@@ -185,7 +185,11 @@ TEST(ReportHtml, SmokeSweepRendersInHeadlessChromium) {
   const auto page = run_smoke_report(dir);
   const auto html = read_file(page);
   ASSERT_FALSE(html.empty());
-  EXPECT_EQ(count(html, "class=\"deixis-map\""), 2u);  // open field and U trap
+  // An index and one page per environment (open field and U trap), each with its map.
+  EXPECT_EQ(count(html, "class=\"deixis-map\""), 0u);
+  EXPECT_NE(html.find("href=\"env-u_trap.html\""), std::string::npos);
+  for (const char* env : {"crisman1993_open_field", "u_trap"})
+    EXPECT_EQ(count(read_file(dir + "/report/env-" + env + ".html"), "class=\"deixis-map\""), 1u) << env;
   if (browser_skipped()) GTEST_SKIP() << "DEIXIS_SKIP_BROWSER=1";
   ASSERT_FALSE(find_chromium().empty()) << "chromium is not installed: run scripts/install-deps --with browser";
 
@@ -194,14 +198,19 @@ TEST(ReportHtml, SmokeSweepRendersInHeadlessChromium) {
       << "the page did not finish drawing its charts: " << body_tag(dom);
   // The page counts script and console errors on <html data-console-errors>.
   EXPECT_EQ(html_tag(dom).find("data-console-errors"), std::string::npos) << html_tag(dom);
-  EXPECT_GE(count(dom, "class=\"marks\""), 8u) << "Vega charts (SVG) missing";
+  EXPECT_GE(count(dom, "class=\"marks\""), 7u) << "Vega charts (SVG) of the index missing";
   EXPECT_NE(drawn_chart(dom, "chart-costs"), std::string::npos) << "the planning-cost chart did not draw";
   // The paired comparison of the two sets, per environment.
   EXPECT_EQ(count(dom, "class=\"n mcnemar-p\""), 2u);
   EXPECT_NE(dom.find("<span class=\"cell-key budget\">unknown</span>"), std::string::npos) << "legend entry";
   EXPECT_EQ(count(dom, "class=\"chart chart-error\""), 0u);
-  EXPECT_GE(count(dom, "class=\"deixis-map\""), 3u) << "two maps and the drill-down's copy";
-  EXPECT_NE(dom.find("class=\"trace t0 on\""), std::string::npos) << "the drill-down shows the first trace";
+  EXPECT_NE(drawn_chart(dom, "chart-distributions"), std::string::npos) << "the distributions chart did not draw";
+  const auto env_dom = dump_dom(dir, dir + "/report/env-u_trap.html");
+  EXPECT_NE(body_tag(env_dom).find("data-rendered=\"true\""), std::string::npos) << body_tag(env_dom);
+  EXPECT_EQ(html_tag(env_dom).find("data-console-errors"), std::string::npos) << html_tag(env_dom);
+  EXPECT_GE(count(env_dom, "class=\"deixis-map\""), 2u) << "the map and the drill-down's copy";
+  EXPECT_NE(env_dom.find("class=\"trace t0 on\""), std::string::npos) << "the drill-down shows the first trace";
+  EXPECT_NE(env_dom.find("deixis episode --env environments/u_trap.yaml"), std::string::npos) << "the replay command";
 
   auto args = chromium_args(dir, "shot");
   args.push_back("--window-size=1400,2200");
@@ -254,14 +263,15 @@ TEST(ReportHtml, UnknownPairsRenderApartFromProvedNone) {
   }
   r = run_deixis({"report", dir + "/s.db", "--out", dir + "/report"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto html = read_file(dir + "/report/index.html");
+  const auto html = read_file(dir + "/report/env-u_trap.html");
   EXPECT_EQ(count(html, "class=\"cell budget\""), 1u);
-  EXPECT_NE(html.find("<b class=\"coverage\">50–100%</b>"), std::string::npos) << "u_trap x paper: 1 of 2 covered, 1 unknown";
+  EXPECT_NE(read_file(dir + "/report/index.html").find("<b class=\"coverage\">50–100%</b>"), std::string::npos)
+      << "u_trap x paper: 1 of 2 covered, 1 unknown";
   const auto cov = read_file(dir + "/report/coverage.csv");
   EXPECT_NE(cov.find("u_trap,paper,{},2,2,1,1,"), std::string::npos) << cov;
   if (browser_skipped()) GTEST_SKIP() << "DEIXIS_SKIP_BROWSER=1";
   ASSERT_FALSE(find_chromium().empty()) << "chromium is not installed: run scripts/install-deps --with browser";
-  const auto dom = dump_dom(dir, dir + "/report/index.html");
+  const auto dom = dump_dom(dir, dir + "/report/env-u_trap.html");
   EXPECT_NE(body_tag(dom).find("data-rendered=\"true\""), std::string::npos) << body_tag(dom);
   EXPECT_EQ(html_tag(dom).find("data-console-errors"), std::string::npos) << html_tag(dom);
   EXPECT_EQ(count(dom, "class=\"cell budget\""), 1u);
@@ -283,17 +293,65 @@ TEST(ReportHtml, HostileLabelShowsAsText) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run_deixis({"report", dir + "/h.db", "--out", dir + "/report"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto html = read_file(dir + "/report/index.html");
+  const auto html = read_file(dir + "/report/env-script_label.html");
   EXPECT_EQ(html.find("<script>alert("), std::string::npos);
+  EXPECT_EQ(read_file(dir + "/report/index.html").find("<script>alert("), std::string::npos);
   EXPECT_NE(html.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos);
   EXPECT_NE(html.find("Television &amp; &quot;remote&quot;"), std::string::npos);
   if (browser_skipped()) GTEST_SKIP() << "DEIXIS_SKIP_BROWSER=1";
   ASSERT_FALSE(find_chromium().empty()) << "chromium is not installed: run scripts/install-deps --with browser";
-  const auto dom = dump_dom(dir, dir + "/report/index.html");
+  const auto dom = dump_dom(dir, dir + "/report/env-script_label.html");
   EXPECT_NE(body_tag(dom).find("data-rendered=\"true\""), std::string::npos) << body_tag(dom);
   // Had a label become markup, the serialized DOM would hold a script element with it.
   EXPECT_EQ(dom.find("<script>alert("), std::string::npos);
   EXPECT_NE(dom.find("&lt;script&gt;alert(1)&lt;/script&gt;"), std::string::npos) << "the label is shown as text";
+}
+
+// A failed run in the drill-down: the page opened with #outcome=failed filters
+// the runs to the failures and shows the first one with its failure point (a
+// cross on the map where the trace ends, a rule on the time plots) and the
+// command that replays it.
+TEST(ReportHtml, DrillDownFilteredToAFailureShowsItsFailurePoint) {
+  const auto dir = temp_dir("report-failure");
+  auto r = run_deixis({"run", source_path("experiments/smoke.yaml"), "--db", dir + "/s.db", "--threads", "2",
+                       "--progress", "none"},
+                      source_dir());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // One traced run (repetition 0) of u_trap x paper becomes a collision, as a failed run is stored.
+  const std::string sql =
+      "UPDATE episodes SET outcome = 'collision', success = 0, detail = 'hit the U trap wall' WHERE repetition = 0 "
+      "AND task_id = (SELECT task_id FROM tasks WHERE environment = 'u_trap' AND primitive_set = 'paper' ORDER BY "
+      "task_id LIMIT 1);";
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((dir + "/s.db").c_str(), &db), SQLITE_OK);
+    char* err = nullptr;
+    EXPECT_EQ(sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err), SQLITE_OK) << (err ? err : "");
+    sqlite3_free(err);
+    EXPECT_EQ(sqlite3_changes(db), 1);
+    sqlite3_close(db);
+  }
+  r = run_deixis({"report", dir + "/s.db", "--out", dir + "/report"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto html = read_file(dir + "/report/env-u_trap.html");
+  EXPECT_NE(html.find("data-class=\"collision\""), std::string::npos);
+  EXPECT_NE(html.find("hit the U trap wall"), std::string::npos) << "the individual reason behind the click";
+  if (browser_skipped()) GTEST_SKIP() << "DEIXIS_SKIP_BROWSER=1";
+  ASSERT_FALSE(find_chromium().empty()) << "chromium is not installed: run scripts/install-deps --with browser";
+  const auto dom = dump_dom(dir, dir + "/report/env-u_trap.html#outcome=failed");
+  EXPECT_NE(body_tag(dom).find("data-rendered=\"true\""), std::string::npos) << body_tag(dom);
+  EXPECT_EQ(html_tag(dom).find("data-console-errors"), std::string::npos) << html_tag(dom);
+  EXPECT_NE(dom.find("<span id=\"drill-count\">1 run</span>"), std::string::npos) << "the filter leaves the one failure";
+  EXPECT_NE(dom.find("id=\"drill-outcome-text\">collision</span>"), std::string::npos);
+  const auto map = dom.find("id=\"drill-map\"");
+  ASSERT_NE(map, std::string::npos);
+  const std::string drill = dom.substr(map, dom.find("id=\"drill-facts\"", map) - map);
+  const auto on = drill.find(" on\">");
+  ASSERT_NE(on, std::string::npos) << "a trace is shown";
+  EXPECT_NE(drill.find("class=\"failure-point\"", on), std::string::npos) << "the failure point on the map";
+  EXPECT_NE(drill.find(">collision</text>", on), std::string::npos);
+  EXPECT_NE(drawn_chart(dom, "chart-cameras"), std::string::npos);
+  EXPECT_NE(dom.find("--seed "), std::string::npos) << "the replay command";
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // deixis HTML report: charts (Vega-Lite through vega-embed), the pair panel and
-// the episode drill-down. All data comes from the JSON block #deixis-data;
+// the episode drill-down. One script for both kinds of page: the index
+// (DATA.page == 'index') and an environment's page ('env'). All data comes from the JSON block #deixis-data;
 // names in it are plain text and are only ever placed with textContent or as
 // Vega data (never as HTML). When every chart has drawn, <body> gets
 // data-rendered="true" (data-rendered="error" if one failed).
@@ -39,15 +40,17 @@
 
   const pct = { format: '.0%' };
   const envCount = DATA.environments.length;
+  const INDEX = DATA.page === 'index';
 
   // ---------- summary ----------
   function summaryChart() {
+    if (!INDEX) return;
     const values = DATA.coverage.filter(function (r) { return r.value !== null; });
     if (!values.length) return;
     const spec = {
       data: { values: values },
       transform: [],
-      facet: { column: { field: 'metric', type: 'nominal', sort: ['existence', 'coverage', 'success of found plans', 'success rate'],
+      facet: { column: { field: 'metric', type: 'nominal', sort: ['existence', 'coverage', 'success over feasible pairs', 'success rate (all)'],
         title: null, header: { labelFontSize: 13, labelFontWeight: 'bold' } } },
       spec: {
         width: 230,
@@ -72,7 +75,7 @@
       resolve: { scale: { x: 'shared' } },
     };
     spec.spec.layer[1].encoding.x.scale = { domain: [0, 1] };
-    spec.spec.layer[1].encoding.x.axis = Object.assign({ title: '95% interval' }, pct);
+    spec.spec.layer[1].encoding.x.axis = Object.assign({ title: 'share (%), 95% interval' }, pct);
     spec.spec.layer[0].encoding.x.axis = Object.assign({ title: null }, pct);
     spec.spec.layer[2].encoding.x.axis = Object.assign({ title: null }, pct);
     if (DATA.swept) {
@@ -85,9 +88,9 @@
 
   // ---------- catalog question ----------
   function neededChart() {
-    if (!DATA.needed.length) return;
-    const domain = DATA.sets.concat(['not covered', 'unknown (budget exhausted)', 'unreachable']);
-    const range = DATA.set_colours.concat(['#f3a59f', '#f6d27a', '#dedede']);
+    if (!INDEX || !DATA.needed.length) return;
+    const domain = DATA.sets.concat(['covered, but a larger set fails', 'not covered', 'unknown (budget exhausted)', 'unreachable']);
+    const range = DATA.set_colours.concat(['#000000', '#bbbbbb', '#f6d27a', '#eeeeee']);
     embed('chart-needed', {
       title: { text: 'Pairs by the first primitive set that covers them', anchor: 'start', fontSize: 13 },
       data: { values: DATA.needed },
@@ -106,7 +109,7 @@
   }
 
   function primitivesChart() {
-    if (!DATA.primitive_use.length) return;
+    if (!INDEX || !DATA.primitive_use.length) return;
     embed('chart-primitives', {
       title: { text: 'Commands by primitive in the plans of covered pairs', anchor: 'start', fontSize: 13 },
       data: { values: DATA.primitive_use },
@@ -116,7 +119,7 @@
       encoding: {
         x: { field: 'primitive', type: 'nominal', title: null, axis: { labelAngle: -30 } },
         xOffset: { field: 'set', type: 'nominal', sort: DATA.sets },
-        y: { field: 'commands', type: 'quantitative', title: 'commands issued', axis: { tickMinStep: 1, format: 'd' } },
+        y: { field: 'commands', type: 'quantitative', title: 'commands issued (count; 0: never used)', axis: { tickMinStep: 1, format: 'd' } },
         color: { field: 'set', type: 'nominal', scale: SETS, sort: DATA.sets, title: 'primitive set' },
         tooltip: [{ field: 'set' }, { field: 'primitive' }, { field: 'commands' }],
       },
@@ -124,6 +127,7 @@
   }
 
   function landmarksChart() {
+    if (!INDEX) return;
     if (!DATA.landmark_use.length) {
       const n = document.getElementById('chart-landmarks');
       if (n) n.textContent = 'No plan was found, so no landmark was used.';
@@ -136,7 +140,7 @@
       height: { step: 18 },
       encoding: {
         y: { field: 'label', type: 'nominal', title: null, sort: { field: 'total', order: 'descending' }, axis: { labelLimit: 320 } },
-        x: { field: 'plans', type: 'quantitative', aggregate: 'sum', title: 'plans using it', axis: { tickMinStep: 1, format: 'd' } },
+        x: { field: 'plans', type: 'quantitative', aggregate: 'sum', title: 'found plans using it (count)', axis: { tickMinStep: 1, format: 'd' } },
         color: { field: 'set', type: 'nominal', scale: SETS, sort: DATA.sets, title: 'primitive set' },
         tooltip: [{ field: 'label', title: 'landmark' }, { field: 'landmark', title: 'id' }, { field: 'set' }, { field: 'plans' }],
       },
@@ -145,7 +149,7 @@
 
   // ---------- failures ----------
   function failuresChart() {
-    if (!DATA.outcomes.length) return;
+    if (!INDEX || !DATA.outcomes.length) return;
     // Only the outcomes that occur, in the fixed order and colours.
     const present = {};
     DATA.outcomes.forEach(function (r) { present[r.outcome] = true; });
@@ -162,7 +166,7 @@
         mark: 'bar',
         encoding: {
           y: { field: 'set', type: 'nominal', title: null, sort: DATA.sets },
-          x: { field: 'episodes', type: 'quantitative', aggregate: 'sum', stack: 'normalize', title: 'share of executions', axis: pct },
+          x: { field: 'episodes', type: 'quantitative', aggregate: 'sum', stack: 'normalize', title: 'share of runs (%)', axis: pct },
           color: { field: 'outcome', type: 'nominal', scale: { domain: domain, range: range }, title: 'outcome' },
           order: { field: 'order', type: 'quantitative' },
           tooltip: [{ field: 'env' }, { field: 'set' }, { field: 'outcome' }, { field: 'episodes', aggregate: 'sum', title: 'executions' }],
@@ -173,24 +177,52 @@
     });
   }
 
-  // ---------- planning cost ----------
+  // ---------- distributions and planning cost (pre-computed boxes) ----------
+  function boxLayers(yTitle, log) {
+    const y = { type: 'quantitative', title: yTitle, scale: log ? { type: 'symlog' } : { zero: false } };
+    const x = { field: 'set', type: 'nominal', title: 'primitive set', sort: DATA.sets, axis: { labelAngle: -30 } };
+    const colour = { field: 'set', type: 'nominal', scale: SETS, sort: DATA.sets, legend: null };
+    const tip = [{ field: 'set' }, { field: 'measure' }, { field: 'n', title: 'values' }, { field: 'min' }, { field: 'q1' },
+      { field: 'median' }, { field: 'q3' }, { field: 'max' }, { field: 'mean' }];
+    return [
+      { mark: { type: 'rule' }, encoding: { x: x, y: Object.assign({ field: 'min' }, y), y2: { field: 'max' }, color: colour, tooltip: tip } },
+      { mark: { type: 'bar', size: 22, opacity: 0.75 }, encoding: { x: x, y: Object.assign({ field: 'q1' }, y), y2: { field: 'q3' }, color: colour, tooltip: tip } },
+      { mark: { type: 'tick', color: '#000', size: 22, thickness: 2 }, encoding: { x: x, y: Object.assign({ field: 'median' }, y), tooltip: tip } },
+      { mark: { type: 'point', filled: true, color: '#000', size: 24 }, encoding: { x: x, y: Object.assign({ field: 'mean' }, y), tooltip: tip } },
+    ];
+  }
+  const COST_MEASURES = ['expansions (nodes)', 'rollouts (runs)', 'simulated steps (control periods)', 'planning wall time (s)'];
+  const MEASURES = ['SPL (0–1)', 'SoftSPL (0–1)', 'path length / reference (ratio)', 'simulated time (s)', 'minimum clearance (m)',
+    'distance to goal at the end (m)', 'planning wall time (s)', 'expansions (nodes)'];
+
+  function distributionsChart() {
+    if (!INDEX || !DATA.boxes.length) return;
+    const present = MEASURES.filter(function (mm) { return DATA.boxes.some(function (b) { return b.measure === mm; }); });
+    if (!present.length) return;
+    const envs = ['(all environments)'].concat(DATA.environments);
+    embed('chart-distributions', {
+      data: { values: DATA.boxes },
+      params: [
+        { name: 'measure', value: present[0], bind: { input: 'select', options: present, name: 'measure ' } },
+        { name: 'denv', value: '(all environments)', bind: { input: 'select', options: envs, name: ' environment ' } },
+      ],
+      transform: [{ filter: 'datum.measure == measure && datum.env == denv' }],
+      title: { text: { expr: 'measure' }, anchor: 'start', fontSize: 13 },
+      width: Math.max(160, 70 * DATA.sets.length),
+      height: 220,
+      layer: boxLayers(null, false),
+    });
+  }
+
   function costsChart() {
-    if (!DATA.costs.length) return;
-    const metrics = ['expansions', 'rollouts', 'simulated steps', 'planning wall time (s)'];
+    if (!INDEX) return;
+    const rows = DATA.boxes.filter(function (b) { return b.env === '(all environments)' && COST_MEASURES.indexOf(b.measure) >= 0; });
+    if (!rows.length) return;
     embed('chart-costs', {
-      data: { values: DATA.costs },
-      facet: { column: { field: 'metric', type: 'nominal', sort: metrics, title: null,
+      data: { values: rows },
+      facet: { column: { field: 'measure', type: 'nominal', sort: COST_MEASURES, title: null,
         header: { labelFontSize: 12, labelFontWeight: 'bold' } } },
-      spec: {
-        width: 200,
-        height: 180,
-        mark: { type: 'boxplot', extent: 'min-max' },
-        encoding: {
-          x: { field: 'set', type: 'nominal', title: null, sort: DATA.sets, axis: { labelAngle: -30 } },
-          y: { field: 'value', type: 'quantitative', title: null, scale: { type: 'symlog' } },
-          color: { field: 'set', type: 'nominal', scale: SETS, sort: DATA.sets, title: 'primitive set' },
-        },
-      },
+      spec: { width: 180, height: 180, layer: boxLayers(null, true) },
       resolve: { scale: { y: 'independent' } },
     });
   }
@@ -198,7 +230,7 @@
   // ---------- parameter study ----------
   function paramCharts() {
     const box = document.getElementById('param-charts');
-    if (!box || !DATA.params.length) return;
+    if (!INDEX || !box || !DATA.params.length) return;
     const envs = ['(all environments)'].concat(DATA.environments);
     const names = [];
     DATA.params.forEach(function (r) { if (names.indexOf(r.param) < 0) names.push(r.param); });
@@ -250,7 +282,9 @@
 
   // ---------- pair panel ----------
   const byEnds = {};
-  DATA.tasks.forEach(function (t, i) {
+  const TASKS = DATA.tasks || [];
+  const TRACES = DATA.traces || [];
+  TASKS.forEach(function (t, i) {
     const k = [t.env, t.sweep, t.start, t.goal].join('\u0000');
     (byEnds[k] = byEnds[k] || []).push(i);
   });
@@ -270,9 +304,9 @@
   }
 
   function selectPair(article, taskIndex) {
-    const t = DATA.tasks[taskIndex];
+    const t = TASKS[taskIndex];
     const ids = (byEnds[[t.env, t.sweep, t.start, t.goal].join('\u0000')] || []).slice()
-      .sort(function (a, b) { return setRank(DATA.tasks[a].set) - setRank(DATA.tasks[b].set); });
+      .sort(function (a, b) { return setRank(TASKS[a].set) - setRank(TASKS[b].set); });
     article.querySelectorAll('td.cell.selected').forEach(function (c) { c.classList.remove('selected'); });
     ids.forEach(function (i) {
       article.querySelectorAll('td.cell[data-task="' + i + '"]').forEach(function (c) { c.classList.add('selected'); });
@@ -281,7 +315,7 @@
     if (map) {
       map.querySelectorAll('.trace.on').forEach(function (g) { g.classList.remove('on'); });
       ids.forEach(function (i) {
-        DATA.tasks[i].traces.forEach(function (tr) {
+        TASKS[i].traces.forEach(function (tr) {
           const g = map.querySelector('.trace.t' + tr);
           if (g) g.classList.add('on');
         });
@@ -291,7 +325,7 @@
     panel.textContent = '';
     panel.appendChild(el('h4', {}, t.start + ' → ' + t.goal + (DATA.swept ? ' · ' + DATA.sweep_labels[t.sweep] : '')));
     ids.forEach(function (i) {
-      const u = DATA.tasks[i];
+      const u = TASKS[i];
       const row = el('div', { class: 'set-row' });
       row.style.borderLeftColor = DATA.set_colours[setRank(u.set)] || '#999';
       row.appendChild(el('b', {}, u.set));
@@ -306,21 +340,17 @@
         row.appendChild(el('br'));
         row.appendChild(document.createTextNode('first failure: ' + fail.outcome + (fail.detail ? ' – ' + fail.detail : '')));
       }
-      if (u.traces.length) {
-        row.appendChild(el('br'));
-        u.traces.forEach(function (tr) {
-          const a = el('a', { href: '#drilldown' }, 'drill down: repetition ' + DATA.traces[tr].rep);
-          a.addEventListener('click', function () { showTrace(tr); });
-          row.appendChild(a);
-          row.appendChild(document.createTextNode(' '));
-        });
-      } else {
-        row.appendChild(el('br'));
-        row.appendChild(el('small', {}, 'no stored trace'));
-      }
+      row.appendChild(el('br'));
+      u.episodes.forEach(function (e) {
+        const a = el('a', { href: '#run=' + i + '.' + e.rep, class: e.success ? 'run-ok' : 'run-bad' },
+          'rep ' + e.rep + (e.trace >= 0 ? ' ◆' : ''));
+        a.title = e.outcome + (e.trace >= 0 ? ' (trace stored)' : ' (no trace: replay it)');
+        row.appendChild(a);
+        row.appendChild(document.createTextNode(' '));
+      });
       panel.appendChild(row);
     });
-    if (!ids.some(function (i) { return DATA.tasks[i].traces.length; }))
+    if (!ids.some(function (i) { return TASKS[i].traces.length; }) && panel)
       panel.appendChild(el('p', { class: 'hint' }, 'No stored trace for this pair: no path to draw.'));
   }
 
@@ -338,13 +368,13 @@
       article.querySelectorAll('.sweep-block').forEach(function (b) { b.hidden = b.dataset.sweep !== sel.value; });
     });
   });
-  // A click in a "needed" matrix opens the pair in its environment.
-  document.querySelectorAll('table.needed').forEach(function (table) {
+  // A click in a "needed" matrix or the pairs table opens the pair on the map.
+  document.querySelectorAll('table.needed, table.pairs').forEach(function (table) {
     table.addEventListener('click', function (ev) {
-      const cell = ev.target.closest('td.cell[data-task]');
+      const cell = ev.target.closest('td[data-task]');
       if (!cell) return;
-      const t = DATA.tasks[+cell.dataset.task];
-      const article = document.getElementById('env-' + DATA.environments.indexOf(t.env));
+      const t = TASKS[+cell.dataset.task];
+      const article = document.querySelector('article.env');
       if (!article) return;
       const sel = article.querySelector('select.env-sweep');
       if (sel && sel.value !== String(t.sweep)) { sel.value = String(t.sweep); sel.dispatchEvent(new Event('change')); }
@@ -356,6 +386,92 @@
   if (catSel) catSel.addEventListener('change', function () {
     document.querySelectorAll('.needed-block').forEach(function (b) { b.hidden = b.dataset.sweep !== catSel.value; });
   });
+
+  // ---------- tables: sort by a header click, filter by text ----------
+  function cellKey(td) {
+    if (!td) return '';
+    if (td.dataset.sort !== undefined) return +td.dataset.sort;
+    const t = td.textContent.trim();
+    const n = parseFloat(t.replace(/[%,]/g, ''));
+    return isNaN(n) || !/^[-\d.]/.test(t) ? t.toLowerCase() : n;
+  }
+  document.querySelectorAll('table.sortable').forEach(function (table) {
+    table.querySelectorAll('thead th').forEach(function (th, col) {
+      th.classList.add('sort-head');
+      th.title = 'sort by this column';
+      th.addEventListener('click', function () {
+        const body = table.tBodies[0];
+        const dir = th.dataset.dir === 'asc' ? 'desc' : 'asc';
+        table.querySelectorAll('thead th').forEach(function (h) { delete h.dataset.dir; });
+        th.dataset.dir = dir;
+        const rows = Array.from(body.rows);
+        rows.sort(function (a, b) {
+          const x = cellKey(a.cells[col]), y = cellKey(b.cells[col]);
+          const c = typeof x === 'number' && typeof y === 'number' ? x - y : String(x).localeCompare(String(y));
+          return dir === 'asc' ? c : -c;
+        });
+        rows.forEach(function (r) { body.appendChild(r); });
+      });
+    });
+  });
+  function applyFilters(id) {
+    const table = document.getElementById(id);
+    if (!table) return;
+    const f = document.querySelector('input.table-filter[data-table="' + id + '"]');
+    const w = document.querySelector('input.only-worse[data-table="' + id + '"]');
+    const q = f ? f.value.trim().toLowerCase() : '';
+    Array.from(table.tBodies[0].rows).forEach(function (r) {
+      r.hidden = (q && r.textContent.toLowerCase().indexOf(q) < 0) || (w && w.checked && !r.classList.contains('worse'));
+    });
+  }
+  document.querySelectorAll('input.table-filter, input.only-worse').forEach(function (i) {
+    i.addEventListener('input', function () { applyFilters(i.dataset.table); });
+    i.addEventListener('change', function () { applyFilters(i.dataset.table); });
+  });
+  const envNav = document.getElementById('env-nav');
+  if (envNav) envNav.addEventListener('change', function () { window.location.href = envNav.value; });
+
+  // ---------- maps: zoom (buttons and the wheel with Ctrl), drag to pan ----------
+  function zoomable(box) {
+    const svg = box.querySelector('svg.deixis-map');
+    if (!svg || svg.dataset.zoom) return;
+    svg.dataset.zoom = '1';
+    const vb0 = svg.getAttribute('viewBox').split(' ').map(Number);
+    let vb = vb0.slice();
+    const set = function () { svg.setAttribute('viewBox', vb.map(function (v) { return v.toFixed(1); }).join(' ')); };
+    const zoom = function (k, cx, cy) {
+      const w = Math.min(vb0[2], vb[2] / k), h = Math.min(vb0[3], vb[3] / k);
+      cx = cx === undefined ? vb[0] + vb[2] / 2 : cx;
+      cy = cy === undefined ? vb[1] + vb[3] / 2 : cy;
+      vb = [Math.max(0, Math.min(vb0[2] - w, cx - w / 2)), Math.max(0, Math.min(vb0[3] - h, cy - h / 2)), w, h];
+      set();
+    };
+    const bar = el('div', { class: 'zoom-bar' });
+    [['+', function () { zoom(1.5); }], ['−', function () { zoom(1 / 1.5); }], ['reset', function () { vb = vb0.slice(); set(); }]]
+      .forEach(function (b) {
+        const btn = el('button', { type: 'button' }, b[0]);
+        btn.addEventListener('click', b[1]);
+        bar.appendChild(btn);
+      });
+    box.insertBefore(bar, box.firstChild);
+    svg.addEventListener('wheel', function (ev) {
+      if (!ev.ctrlKey) return;
+      ev.preventDefault();
+      const r = svg.getBoundingClientRect();
+      zoom(ev.deltaY < 0 ? 1.25 : 0.8, vb[0] + (ev.clientX - r.left) / r.width * vb[2], vb[1] + (ev.clientY - r.top) / r.height * vb[3]);
+    }, { passive: false });
+    let drag = null;
+    svg.addEventListener('mousedown', function (ev) { drag = [ev.clientX, ev.clientY, vb[0], vb[1]]; });
+    window.addEventListener('mouseup', function () { drag = null; });
+    svg.addEventListener('mousemove', function (ev) {
+      if (!drag || vb[2] >= vb0[2]) return;
+      const r = svg.getBoundingClientRect();
+      vb[0] = Math.max(0, Math.min(vb0[2] - vb[2], drag[2] - (ev.clientX - drag[0]) / r.width * vb[2]));
+      vb[1] = Math.max(0, Math.min(vb0[3] - vb[3], drag[3] - (ev.clientY - drag[1]) / r.height * vb[3]));
+      set();
+    });
+  }
+  document.querySelectorAll('article.env .map-box').forEach(zoomable);
 
   // ---------- drill-down ----------
   function seriesRows(tr, fields) {
@@ -375,79 +491,185 @@
 
   function timeChart(target, tr, title, fields, unit, colours) {
     const rules = commandStarts(tr);
-    return embed(target, {
-      title: { text: title, anchor: 'start', fontSize: 13 },
-      width: 520,
-      height: 150,
-      layer: [
-        { data: { values: rules }, mark: { type: 'rule', color: '#bbb', strokeDash: [3, 3] },
-          encoding: { x: { field: 't', type: 'quantitative' }, tooltip: [{ field: 'command', title: 'command starts' }, { field: 't', title: 't (s)' }] } },
-        { data: { values: seriesRows(tr, fields) }, mark: { type: 'line', strokeWidth: 1.6 },
-          encoding: {
-            x: { field: 't', type: 'quantitative', title: 'time (s)' },
-            y: { field: 'value', type: 'quantitative', title: unit },
-            color: { field: 'series', type: 'nominal', title: null, scale: { domain: fields.map(function (f) { return f[1]; }), range: colours } },
-            tooltip: [{ field: 'series' }, { field: 't', title: 't (s)' }, { field: 'value', format: '.2f' }],
-          } },
-      ],
+    const layers = [
+      { data: { values: rules }, mark: { type: 'rule', color: '#bbb', strokeDash: [3, 3] },
+        encoding: { x: { field: 't', type: 'quantitative' }, tooltip: [{ field: 'command', title: 'command starts' }, { field: 't', title: 't (s)' }] } },
+      { data: { values: seriesRows(tr, fields) }, mark: { type: 'line', strokeWidth: 1.6 },
+        encoding: {
+          x: { field: 't', type: 'quantitative', title: 'time (s)' },
+          y: { field: 'value', type: 'quantitative', title: unit },
+          color: { field: 'series', type: 'nominal', title: null, scale: { domain: fields.map(function (f) { return f[1]; }), range: colours } },
+          tooltip: [{ field: 'series' }, { field: 't', title: 't (s)' }, { field: 'value', format: '.2f' }],
+        } },
+    ];
+    if (tr.failure) {
+      // The failure point: where the failed run ended, and why.
+      const f = [{ t: tr.failure.t, outcome: tr.failure.outcome }];
+      layers.push({ data: { values: f }, mark: { type: 'rule', color: '#d55e00', strokeWidth: 2.5 },
+        encoding: { x: { field: 't', type: 'quantitative' }, tooltip: [{ field: 'outcome' }, { field: 't', title: 't (s)' }] } });
+      layers.push({ data: { values: f }, mark: { type: 'text', color: '#a33f00', align: 'right', dx: -4, dy: 8, fontWeight: 'bold', baseline: 'top' },
+        encoding: { x: { field: 't', type: 'quantitative' }, y: { value: 0 }, text: { field: 'outcome' } } });
+    }
+    return embed(target, { title: { text: title, anchor: 'start', fontSize: 13 }, width: 520, height: 150, layer: layers });
+  }
+
+  function clearCharts() {
+    ['chart-cameras', 'chart-head', 'chart-speed'].forEach(function (id) {
+      const n = document.getElementById(id);
+      if (n) n.textContent = '';
     });
   }
 
-  function showTrace(index) {
-    const tr = DATA.traces[index];
-    if (!tr) return Promise.resolve();
-    const t = DATA.tasks[tr.task];
+  // One run: facts, the command that replays it, and (with a trace) its path and time plots.
+  function showRun(taskIndex, rep) {
+    const t = TASKS[taskIndex];
+    if (!t) return Promise.resolve();
+    const ep = t.episodes.find(function (e) { return e.rep === rep; }) || { rep: rep };
     const sel = document.getElementById('trace-select');
-    if (sel && sel.value !== String(index)) sel.value = String(index);
-    const ep = t.episodes.find(function (e) { return e.rep === tr.rep; }) || {};
+    if (sel) {
+      const v = taskIndex + '.' + rep;
+      if (!Array.from(sel.options).some(function (o) { return o.value === v; })) sel.appendChild(el('option', { value: v }, runLabel(t, ep)));
+      sel.value = v;
+    }
     const facts = document.getElementById('drill-facts');
     facts.textContent = '';
     const head = el('div');
-    head.appendChild(el('b', {}, t.env + ': ' + t.start + ' → ' + t.goal + ' · ' + t.set + ' · repetition ' + tr.rep + ' · '));
-    head.appendChild(el('span', { class: ep.success ? 'outcome-ok' : 'outcome-bad' }, ep.outcome || '?'));
+    head.appendChild(el('b', {}, t.env + ': ' + t.start + ' → ' + t.goal + ' · ' + t.set + (DATA.swept ? ' · ' + DATA.sweep_labels[t.sweep] : '') + ' · repetition ' + rep + ' · '));
+    head.appendChild(el('span', { class: ep.success ? 'outcome-ok' : 'outcome-bad', id: 'drill-outcome-text' }, ep.outcome || t.plan_status || '?'));
     facts.appendChild(head);
     if (ep.detail) facts.appendChild(el('div', {}, ep.detail));
     facts.appendChild(el('div', {}, 'plan: ' + planText(t)));
     const nums = [];
-    if (ep.path_m !== null && ep.path_m !== undefined) nums.push('path ' + ep.path_m + ' m');
-    if (ep.ref_m !== null && ep.ref_m !== undefined && ep.ref_m >= 0) nums.push('shortest ' + ep.ref_m + ' m');
-    if (ep.spl !== null && ep.spl !== undefined) nums.push('SPL ' + ep.spl);
-    if (ep.time_s !== null && ep.time_s !== undefined) nums.push(ep.time_s + ' s simulated');
-    if (ep.clearance_m !== null && ep.clearance_m !== undefined) nums.push('min clearance ' + ep.clearance_m + ' m');
-    nums.push(ep.commands_issued + ' command(s) issued');
+    const add = function (v, text) { if (v !== null && v !== undefined) nums.push(text(v)); };
+    add(ep.path_m, function (v) { return 'path ' + v + ' m'; });
+    add(ep.ref_m, function (v) { return 'shortest ' + v + ' m'; });
+    add(ep.spl, function (v) { return 'SPL ' + v; });
+    add(ep.soft_spl, function (v) { return 'SoftSPL ' + v; });
+    add(ep.goal_distance_m, function (v) { return v + ' m from the goal at the end'; });
+    add(ep.time_s, function (v) { return v + ' s simulated'; });
+    add(ep.clearance_m, function (v) { return 'min clearance ' + v + ' m'; });
+    if (ep.executed) nums.push(ep.commands_issued + ' command(s) issued');
+    else nums.push('never executed');
     facts.appendChild(el('div', {}, nums.join(' · ')));
-    // The path on a copy of the environment's map, with only this trace shown.
+    if (t.plan_status === 'found' && ep.seed !== undefined) {
+      facts.appendChild(el('div', { class: 'cmd-title' }, 'replay this run:'));
+      facts.appendChild(el('code', { class: 'replay' }, t.replay + ' --seed ' + ep.seed));
+    }
+    facts.appendChild(el('div', { class: 'cmd-title' }, 'its full stored trace:'));
+    facts.appendChild(el('code', { class: 'replay' }, 'deixis trace ' + DATA.db + ' ' + t.task_id + ' ' + rep + ' --csv'));
     const box = document.getElementById('drill-map');
     box.textContent = '';
-    const article = document.getElementById('env-' + tr.env_index);
+    clearCharts();
+    const index = ep.trace === undefined ? -1 : ep.trace;
+    const tr = TRACES[index];
+    if (!tr) {
+      box.appendChild(el('p', { class: 'hint' }, 'No trace of this run is embedded: replay it with the command above.'));
+      return Promise.resolve();
+    }
+    // The path on a copy of the environment's map, with only this trace shown.
+    const article = document.querySelector('article.env');
     const map = article && article.querySelector('.map-box svg');
     if (map) {
       const copy = map.cloneNode(true);
+      copy.removeAttribute('data-zoom');
       copy.querySelectorAll('.trace.on').forEach(function (g) { g.classList.remove('on'); });
       const g = copy.querySelector('.trace.t' + index);
       if (g) g.classList.add('on');
       box.appendChild(copy);
+      zoomable(box);
     } else {
       box.appendChild(el('p', { class: 'warning' }, 'No map for this environment.'));
     }
+    if (tr.stored_points > tr.t.length)
+      box.appendChild(el('p', { class: 'hint' }, 'Thinned for display: ' + tr.t.length + ' of ' + tr.stored_points + ' samples.'));
     return Promise.all([
-      timeChart('chart-cameras', tr, 'Camera pans relative to the head (cf. Figure 4)', [['cam_left', 'left camera'], ['cam_right', 'right camera']], 'degrees', ['#4c78a8', '#e45756']),
-      timeChart('chart-head', tr, 'Head pan relative to the base (cf. Figure 5)', [['head_pan', 'head pan']], 'degrees', ['#54a24b']),
-      timeChart('chart-speed', tr, 'Speed', [['speed', 'speed']], 'm/s', ['#9d755d']),
+      timeChart('chart-cameras', tr, 'Camera pans relative to the head (cf. Figure 4)', [['cam_left', 'left camera'], ['cam_right', 'right camera']], 'pan angle (degrees)', ['#0072b2', '#e69f00']),
+      timeChart('chart-head', tr, 'Head pan relative to the base (cf. Figure 5)', [['head_pan', 'head pan']], 'pan angle (degrees)', ['#009e73']),
+      timeChart('chart-speed', tr, 'Speed', [['speed', 'speed']], 'speed (m/s)', ['#56b4e9']),
     ]);
   }
 
+  function runLabel(t, e) {
+    return t.start + ' → ' + t.goal + ' · ' + t.set + (DATA.swept ? ' · ' + DATA.sweep_labels[t.sweep] : '') + ' · rep ' + e.rep +
+      ' · ' + e.outcome + (e.trace >= 0 ? ' ◆' : '');
+  }
+
+  // The run menu holds the runs that pass the filters (set, pair, outcome, traced).
+  function fillRuns(keep) {
+    const sel = document.getElementById('trace-select');
+    if (!sel) return null;
+    const fs = document.getElementById('drill-set').value, fp = document.getElementById('drill-pair').value;
+    const fo = document.getElementById('drill-outcome').value, ft = document.getElementById('drill-traced').checked;
+    sel.textContent = '';
+    let first = null, n = 0;
+    TASKS.forEach(function (t, i) {
+      if (fs && t.set !== fs) return;
+      if (fp && t.start + '\u001f' + t.goal !== fp) return;
+      t.episodes.forEach(function (e) {
+        if (fo === 'failed' ? e.success : fo && e.outcome !== fo) return;
+        if (ft && !(e.trace >= 0)) return;
+        ++n;
+        const v = i + '.' + e.rep;
+        if (n <= 2000) sel.appendChild(el('option', { value: v }, runLabel(t, e)));
+        // Prefer a run with a trace to show first.
+        if (first === null || (first[2] < 0 && e.trace >= 0)) first = [i, e.rep, e.trace >= 0 ? e.trace : -1];
+      });
+    });
+    document.getElementById('drill-count').textContent = n + ' run' + (n === 1 ? '' : 's') + (n > 2000 ? ' (first 2000 listed)' : '');
+    if (!keep && first) showRun(first[0], first[1]);
+    return first;
+  }
+
+  // #run=TASK.REP opens a run; #outcome=X (failed: any failure), #set=S filter the drill-down.
+  function applyHash() {
+    const h = decodeURIComponent(window.location.hash.replace(/^#/, ''));
+    const kv = {};
+    h.split('&').forEach(function (p) { const i = p.indexOf('='); if (i > 0) kv[p.slice(0, i)] = p.slice(i + 1); });
+    if (kv.outcome !== undefined || kv.set !== undefined) {
+      if (kv.outcome !== undefined) document.getElementById('drill-outcome').value = kv.outcome;
+      if (kv.set !== undefined) document.getElementById('drill-set').value = kv.set;
+      fillRuns(false);
+      document.getElementById('drilldown').scrollIntoView();
+      return true;
+    }
+    if (kv.run) {
+      const p = kv.run.split('.');
+      showRun(+p[0], +p[1]);
+      document.getElementById('drilldown').scrollIntoView();
+      return true;
+    }
+    return false;
+  }
+
   const traceSel = document.getElementById('trace-select');
-  if (traceSel) traceSel.addEventListener('change', function () { showTrace(+traceSel.value); });
+  if (traceSel) {
+    traceSel.addEventListener('change', function () { const p = traceSel.value.split('.'); showRun(+p[0], +p[1]); });
+    ['drill-set', 'drill-pair', 'drill-outcome', 'drill-traced'].forEach(function (id) {
+      document.getElementById(id).addEventListener('change', function () { fillRuns(false); });
+    });
+    window.addEventListener('hashchange', applyHash);
+  }
 
   summaryChart();
   neededChart();
   primitivesChart();
   landmarksChart();
   failuresChart();
+  distributionsChart();
   costsChart();
   paramCharts();
-  if (DATA.traces.length) showTrace(0);
+  if (traceSel && !applyHash()) {
+    // Start on the first run with a trace (a failure if there is one).
+    document.getElementById('drill-traced').checked = TRACES.length > 0;
+    fillRuns(true);
+    const failed = TRACES.findIndex(function (tr) { return tr.failure; });
+    const tr = TRACES[failed >= 0 ? failed : 0];
+    if (tr) showRun(tr.task, tr.rep);
+    else fillRuns(false);
+    document.getElementById('drill-traced').checked = false;
+    fillRuns(true);
+    if (tr) traceSel.value = tr.task + '.' + tr.rep;
+  }
   Promise.all(pending).then(function () {
     document.body.setAttribute('data-rendered', 'true');
   }, function (err) {
