@@ -41,6 +41,11 @@
   const pct = { format: '.0%' };
   const envCount = DATA.environments.length;
   const INDEX = DATA.page === 'index';
+  // Above this many environments the index's per-environment charts show one
+  // chosen environment (a select) instead of all: the tables hold every row,
+  // and the page still draws in a few seconds at 200 environments.
+  const MANY = 24;
+  const many = envCount > MANY;
 
   // ---------- summary ----------
   function summaryChart() {
@@ -54,7 +59,7 @@
         title: null, header: { labelFontSize: 13, labelFontWeight: 'bold' } } },
       spec: {
         width: 230,
-        height: Math.max(60, envCount * DATA.sets.length * 13 + 10),
+        height: Math.max(60, (many ? 1 : envCount) * DATA.sets.length * 13 + 10),
         layer: [
           { mark: { type: 'rule', strokeWidth: 7, opacity: 0.3 },
             encoding: { x: { field: 'value', type: 'quantitative' }, x2: { field: 'high' } } },
@@ -78,11 +83,17 @@
     spec.spec.layer[1].encoding.x.axis = Object.assign({ title: 'share (%), 95% interval' }, pct);
     spec.spec.layer[0].encoding.x.axis = Object.assign({ title: null }, pct);
     spec.spec.layer[2].encoding.x.axis = Object.assign({ title: null }, pct);
+    spec.params = [];
     if (DATA.swept) {
-      spec.params = [{ name: 'point', value: 0, bind: { input: 'select', options: DATA.sweep_labels.map(function (_, i) { return i; }),
-        labels: DATA.sweep_labels, name: 'sweep point ' } }];
+      spec.params.push({ name: 'point', value: 0, bind: { input: 'select', options: DATA.sweep_labels.map(function (_, i) { return i; }),
+        labels: DATA.sweep_labels, name: 'sweep point ' } });
       spec.transform.push({ filter: 'datum.sweep == point' });
     }
+    if (many) {
+      spec.params.push({ name: 'senv', value: DATA.environments[0], bind: { input: 'select', options: DATA.environments, name: ' environment ' } });
+      spec.transform.push({ filter: 'datum.env == senv' });
+    }
+    if (!spec.params.length) delete spec.params;
     embed('chart-summary', spec);
   }
 
@@ -156,6 +167,27 @@
     const domain = [], range = [];
     OUTCOMES.domain.forEach(function (o, i) { if (present[o]) { domain.push(o); range.push(OUTCOMES.range[i]); } });
     Object.keys(present).forEach(function (o) { if (domain.indexOf(o) < 0) { domain.push(o); range.push('#17becf'); } });
+    if (many) {
+      // One environment at a time, or all pooled.
+      const envs = ['(all environments)'].concat(DATA.environments);
+      const rows = DATA.outcomes.concat(DATA.outcomes.map(function (r) { return Object.assign({}, r, { env: '(all environments)' }); }));
+      embed('chart-failures', {
+        data: { values: rows },
+        params: [{ name: 'fenv', value: envs[0], bind: { input: 'select', options: envs, name: 'environment ' } }],
+        transform: [{ filter: 'datum.env == fenv' }, { calculate: 'indexof(' + JSON.stringify(domain) + ', datum.outcome)', as: 'order' }],
+        width: 560,
+        height: { step: 16 },
+        mark: 'bar',
+        encoding: {
+          y: { field: 'set', type: 'nominal', title: null, sort: DATA.sets },
+          x: { field: 'episodes', type: 'quantitative', aggregate: 'sum', stack: 'normalize', title: 'share of runs (%)', axis: pct },
+          color: { field: 'outcome', type: 'nominal', scale: { domain: domain, range: range }, title: 'outcome' },
+          order: { field: 'order', type: 'quantitative' },
+          tooltip: [{ field: 'set' }, { field: 'outcome' }, { field: 'episodes', aggregate: 'sum', title: 'runs' }],
+        },
+      });
+      return;
+    }
     embed('chart-failures', {
       data: { values: DATA.outcomes },
       facet: { row: { field: 'env', type: 'nominal', title: null, sort: DATA.environments,
@@ -671,6 +703,8 @@
     if (tr) traceSel.value = tr.task + '.' + tr.rep;
   }
   Promise.all(pending).then(function () {
+    // When the page finished drawing, ms after navigation started (docs/reports.md reports it).
+    document.body.setAttribute('data-render-ms', String(Math.round(performance.now())));
     document.body.setAttribute('data-rendered', 'true');
   }, function (err) {
     document.body.setAttribute('data-rendered', 'error');
