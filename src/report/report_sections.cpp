@@ -916,7 +916,8 @@ std::string drilldown_html(const ReportModel& m, const PageIndex& pg) {
        "value=\"failed\">any failure</option>";
   std::set<std::string> outcomes;
   for (int ti : pg.tasks)
-    for (const auto& r : m.tasks[ti].runs) outcomes.insert(r.outcome);
+    for (const auto& r : m.tasks[ti].runs)
+      if (r.executed) outcomes.insert(r.outcome);
   for (const auto& o : outcomes) h += fmt::format("<option>{}</option>", html_escape(o));
   h += "</select></label> <label><input type=\"checkbox\" id=\"drill-traced\"> only runs with a trace</label>"
        "<br><label>run <select id=\"trace-select\"></select></label> <span id=\"drill-count\"></span></div>\n";

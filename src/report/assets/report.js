@@ -638,6 +638,7 @@
       if (fs && t.set !== fs) return;
       if (fp && t.start + '\u001f' + t.goal !== fp) return;
       t.episodes.forEach(function (e) {
+        if (!e.executed) return;  // a pair without a plan has no runs (its panel says why)
         if (fo === 'failed' ? e.success : fo && e.outcome !== fo) return;
         if (ft && !(e.trace >= 0)) return;
         ++n;
@@ -652,13 +653,14 @@
     return first;
   }
 
-  // #run=TASK.REP opens a run; #outcome=X (failed: any failure), #set=S filter the drill-down.
+  // #run=TASK.REP opens a run; #outcome=X (failed: any failure), #set=S, #traced=1 filter the drill-down.
   function applyHash() {
     const h = decodeURIComponent(window.location.hash.replace(/^#/, ''));
     const kv = {};
     h.split('&').forEach(function (p) { const i = p.indexOf('='); if (i > 0) kv[p.slice(0, i)] = p.slice(i + 1); });
     if (kv.outcome !== undefined || kv.set !== undefined) {
       if (kv.outcome !== undefined) document.getElementById('drill-outcome').value = kv.outcome;
+      document.getElementById('drill-traced').checked = kv.traced === '1';
       if (kv.set !== undefined) document.getElementById('drill-set').value = kv.set;
       fillRuns(false);
       document.getElementById('drilldown').scrollIntoView();
