@@ -562,14 +562,18 @@ std::string landmark_dependence_html(const ReportModel& m, const std::map<PairKe
   if (deps.empty()) return "<p>No pair depends on a single landmark (or no plan was found).</p>\n";
   std::vector<std::pair<std::pair<std::string, std::string>, Dep>> rows(deps.begin(), deps.end());
   std::stable_sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a.second.pairs > b.second.pairs; });
-  std::string h = "<table class=\"data\" id=\"landmark-dependence\"><thead><tr><th>environment</th><th>landmark</th>"
+  std::string h = "<p class=\"help\">Filter: <input type=\"search\" class=\"table-filter\" data-table=\"landmark-dependence\" "
+                  "placeholder=\"environment, landmark, pair\">; click a header to sort.</p>\n"
+                  "<table class=\"data sortable\" id=\"landmark-dependence\"><thead><tr><th>environment</th><th>landmark</th>"
                   "<th>pairs depending on it</th><th>of them covered</th><th>pairs (start → goal)</th></tr></thead>\n<tbody>\n";
   for (const auto& [k, d] : rows) {
     const std::string label = m.landmark_label(k.first, k.second);
     h += fmt::format("<tr><td>{}</td><td>{}{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"pairs\">{}</td></tr>\n",
                      html_escape(k.first), html_escape(label),
                      label == k.second ? "" : fmt::format(" <small>({})</small>", html_escape(k.second)), d.pairs,
-                     d.covered, html_escape(fmt::format("{}", fmt::join(d.which, "; "))));
+                     d.covered, html_escape(d.which.size() > 30 ? fmt::format("{}; … and {} more", fmt::join(d.which.begin(), d.which.begin() + 30, "; "),
+                                                                     d.which.size() - 30)
+                                                       : fmt::format("{}", fmt::join(d.which, "; "))));
   }
   h += "</tbody></table>\n";
   return h;

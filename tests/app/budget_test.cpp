@@ -67,7 +67,8 @@ TEST(Budgets, TinyStepBudgetEndsEveryExecutionAsTimeoutAndTheSweepFinishes) {
   ASSERT_EQ(rep.exit_code, 0) << rep.err;
   const auto html = read_file(r.dir + "/report/index.html");
   const auto failures = html.substr(html.find("<section id=\"failures\">"));
-  EXPECT_NE(failures.find("<td>timeout</td>"), std::string::npos);
+  EXPECT_NE(failures.find("<tr class=\"\" data-class=\"timeout\"><td><code>timeout</code></td><td>run failed</td>"),
+            std::string::npos);
   EXPECT_NE(failures.find("step budget exhausted"), std::string::npos);
   EXPECT_NE(read_file(r.dir + "/report/episodes.csv").find(",timeout,"), std::string::npos);
 }

@@ -149,6 +149,14 @@ TEST(HostileNames, GoThroughEveryCommandAsTextAndNothingLeavesTheFolders) {
   std::set<std::string> files;
   for (const auto& e : fs::recursive_directory_iterator(work)) files.insert(fs::relative(e.path(), work).string());
   for (const char* sqlite_side : {"results/hostile.db-wal", "results/hostile.db-shm"}) files.erase(sqlite_side);
+  // The environment's page: its file name made of the name's safe characters only.
+  std::string env_page;
+  for (const auto& f : files)
+    if (f.rfind("report/env-", 0) == 0) env_page = f;
+  ASSERT_FALSE(env_page.empty());
+  EXPECT_EQ(env_page.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./"), std::string::npos)
+      << env_page;
+  files.erase(env_page);
   EXPECT_EQ(files, (std::set<std::string>{"room.yaml", "hostile.yaml", "map.svg", "episode.svg", "trace.csv", "results",
                                           "results/hostile.db", "report", "report/index.html", "report/episodes.csv",
                                           "report/tasks.csv", "report/coverage.csv", "report/meta.json"}));
@@ -225,14 +233,14 @@ TEST(HostileNames, GoThroughEveryCommandAsTextAndNothingLeavesTheFolders) {
   }
 
   // --- HTML: no name became markup; each is there as text
-  const auto html = read_file(work + "/report/index.html");
+  const auto html = read_file(work + "/report/index.html") + read_file(work + "/" + env_page);
   for (const char* raw : {"<img src=x", "alert(1)>", "<script>alert", "</svg><script", "<b>&amp;", "<i>", "]]></title>"})
     EXPECT_EQ(html.find(raw), std::string::npos) << "unescaped: " << raw;
   for (const auto& name : {kEnvName, kStart, kGoal, kEnvDescription})
     EXPECT_NE(html.find(xml(name)), std::string::npos) << "missing as text: " << name;
   // The embedded data block cannot be closed from inside a string.
   const std::string open_tag = "<script type=\"application/json\" id=\"deixis-data\">";
-  const auto data_at = html.find(open_tag);
+  const auto data_at = html.rfind(open_tag);  // the environment page's block: it holds the tasks
   ASSERT_NE(data_at, std::string::npos);
   const auto data_end = html.find("</script>", data_at);
   ASSERT_NE(data_end, std::string::npos);

@@ -110,7 +110,7 @@
       height: Math.max(40, envCount * 22),
       encoding: {
         y: { field: 'env', type: 'nominal', title: null, sort: DATA.environments },
-        x: { field: 'pairs', type: 'quantitative', aggregate: 'sum', title: 'start-goal pairs', axis: { tickMinStep: 1, format: 'd' } },
+        x: { field: 'pairs', type: 'quantitative', aggregate: 'sum', title: 'start-goal pairs (count)', axis: { tickMinStep: 1, format: 'd' } },
         color: { field: 'first_set', type: 'nominal', scale: { domain: domain, range: range }, title: 'first covering set', sort: domain },
         order: { field: 'order', type: 'quantitative' },
         tooltip: [{ field: 'env' }, { field: 'first_set', title: 'first covering set' }, { field: 'pairs', aggregate: 'sum', title: 'pairs' }],
@@ -289,7 +289,8 @@
             color: { field: 'set', type: 'nominal', scale: SETS, sort: DATA.sets, title: 'primitive set' },
           },
           layer: [
-            { mark: { type: 'errorbar', ticks: true }, encoding: { y: { field: 'lo', type: 'quantitative', title: null,
+            { mark: { type: 'errorbar', ticks: true }, encoding: { y: { field: 'lo', type: 'quantitative',
+              title: metric === 'mean SPL' ? 'mean SPL (0–1), 95% interval' : metric + ' (%), 95% interval',
               scale: { domain: [0, 1] }, axis: metric === 'mean SPL' ? {} : pct }, y2: { field: 'hi' } } },
             { mark: { type: 'line', point: true }, encoding: { y: { field: 'value', type: 'quantitative' },
               tooltip: [{ field: 'set' }, { field: 'x_label', title: name }, { field: 'value', format: '.3f' },
