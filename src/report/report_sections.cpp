@@ -646,7 +646,7 @@ std::map<std::string, ClassAcc> failure_table(const ReportModel& m, const PageIn
       add(t.p.plan_status, ti, -1, t.p.plan_detail, false);
     } else {
       for (const auto& r : t.runs)
-        if (!r.success) add(r.executed ? r.outcome : r.outcome, ti, r.rep, r.detail, r.executed);
+        if (!r.success) add(r.outcome, ti, r.rep, r.detail, r.executed);
     }
   }
   return out;
