@@ -1,4 +1,4 @@
-#include "render/svg_map.hpp"
+#include "deixis/render/svg_map.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "geometry/polygon.hpp"
+#include "deixis/geometry/polygon.hpp"
 
 namespace deixis::render {
 

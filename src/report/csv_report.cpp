@@ -1,4 +1,4 @@
-#include "report/csv_report.hpp"
+#include "deixis/report/csv_report.hpp"
 
 #include <cmath>
 #include <map>
@@ -8,10 +8,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/csv.hpp"
-#include "format/commands_json.hpp"
-#include "load/environment_file.hpp"
-#include "report/run_measures.hpp"
+#include "deixis/common/csv.hpp"
+#include "deixis/format/commands_json.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "run_measures.hpp"
 
 namespace deixis::report {
 

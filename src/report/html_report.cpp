@@ -1,15 +1,15 @@
-#include "report/html_report.hpp"
+#include "deixis/report/html_report.hpp"
 
 #include <string>
 #include <vector>
 #include <string_view>
 
-#include "common/version.hpp"
-#include "report/assets.hpp"
-#include "report/html_escape.hpp"
-#include "report/report_charts.hpp"
-#include "report/report_model.hpp"
-#include "report/report_sections.hpp"
+#include "deixis/common/version.hpp"
+#include "assets.hpp"
+#include "html_escape.hpp"
+#include "report_charts.hpp"
+#include "report_model.hpp"
+#include "report_sections.hpp"
 
 namespace deixis::report {
 

@@ -1,4 +1,4 @@
-#include "report/report_charts.hpp"
+#include "report_charts.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include <fmt/format.h>
 
-#include "report/stats.hpp"
+#include "deixis/report/stats.hpp"
 
 namespace deixis::report {
 

@@ -3,7 +3,7 @@
 // that report.js reads (its chart specs are there, beside the code that draws them).
 #include <nlohmann/json.hpp>
 
-#include "report/report_model.hpp"
+#include "report_model.hpp"
 
 namespace deixis::report {
 

@@ -1,4 +1,4 @@
-#include "report/report_model.hpp"
+#include "report_model.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -8,9 +8,9 @@
 
 #include <fmt/format.h>
 
-#include "format/commands_json.hpp"
-#include "load/environment_file.hpp"
-#include "report/run_measures.hpp"
+#include "deixis/format/commands_json.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "run_measures.hpp"
 
 namespace deixis::report {
 

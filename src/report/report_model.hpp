@@ -15,12 +15,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/csv_report.hpp"
-#include "report/html_report.hpp"
-#include "sim/command.hpp"
-#include "store/records.hpp"
-#include "store/result_store.hpp"
-#include "world/environment.hpp"
+#include "deixis/report/csv_report.hpp"
+#include "deixis/report/html_report.hpp"
+#include "deixis/sim/command.hpp"
+#include "deixis/store/records.hpp"
+#include "deixis/store/result_store.hpp"
+#include "deixis/world/environment.hpp"
 
 namespace deixis::report {
 

@@ -1,4 +1,4 @@
-#include "report/report_sections.hpp"
+#include "report_sections.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -13,10 +13,10 @@
 
 #include <fmt/format.h>
 
-#include "geometry/polygon.hpp"
-#include "render/svg_map.hpp"
-#include "report/html_escape.hpp"
-#include "report/stats.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/render/svg_map.hpp"
+#include "html_escape.hpp"
+#include "deixis/report/stats.hpp"
 
 namespace deixis::report {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "report/report_model.hpp"
+#include "report_model.hpp"
 
 namespace deixis::report {
 

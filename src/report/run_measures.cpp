@@ -1,4 +1,4 @@
-#include "report/run_measures.hpp"
+#include "run_measures.hpp"
 
 #include <algorithm>
 #include <cmath>

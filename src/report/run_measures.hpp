@@ -8,8 +8,8 @@
 #include <limits>
 #include <string_view>
 
-#include "store/records.hpp"
-#include "world/environment.hpp"
+#include "deixis/store/records.hpp"
+#include "deixis/world/environment.hpp"
 
 namespace deixis::report {
 

@@ -10,8 +10,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
-#include "report/html_report.hpp"
-#include "store/result_store.hpp"
+#include "deixis/report/html_report.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/test_paths.hpp"
 
