@@ -199,7 +199,7 @@ TEST_F(CrashConsistency, ReportKilledAtEveryWriteLeavesTheOldOrTheNewSet) {
     return c;
   };
   const auto old_set = contents(dir_ + "/old"), new_set = contents(dir_ + "/new");
-  ASSERT_EQ(old_set.size(), 5u);
+  ASSERT_EQ(old_set.size(), 6u);  // three CSVs, meta.json, index.html and one env-NAME.html
   ASSERT_NE(old_set, new_set);
   const long writes = counted_writes({"report", b, "--out", dir_ + "/counted"}, dir_);
   fs::remove_all(dir_ + "/counted");
