@@ -36,7 +36,7 @@ struct RunData {
   double path_m = kNaN, ref_m = kNaN;  // m; NaN when undefined (not executed, unreachable)
   double spl = kNaN;                   // S * l / max(p, l)
   double soft_spl = kNaN;              // (1 - d_T / d_0) * l / max(p, l), clipped to [0, 1]
-  double goal_distance_m = kNaN;       // d_T: straight-line distance from the end to the goal centre
+  double goal_distance_m = kNaN;       // d_T: geodesic distance from the end to the goal (run_measures.hpp)
   double time_s = kNaN, clearance_m = kNaN;
   int commands_issued = 0, commands_completed = 0;
   double final_x = kNaN, final_y = kNaN;

@@ -3,8 +3,9 @@
 // et al. 2018; Datta et al. 2020): SPL = S * l / max(p, l) and SoftSPL =
 // (1 - d_T / d_0) * l / max(p, l), clipped to [0, 1], where l is the reference
 // (shortest) path, p the path driven, d_T the distance to the goal at the end
-// and d_0 at the start. d_T and d_0 are straight-line distances to the goal
-// centre here: the store keeps where a run ended, not a geodesic distance.
+// and d_0 at the start, both geodesic: the store's goal_distance_m (shortest
+// path for the robot's disc from where the run ended) and the reference
+// length; straight lines to the goal centre only where those are missing.
 #include <limits>
 #include <string_view>
 
@@ -23,7 +24,7 @@ struct RunMeasures {
 // An outcome of the simulator (the plan ran), not a plan status, error or crash.
 bool executed_outcome(std::string_view outcome);
 
-// `env` may be null (no stored environment file: no SoftSPL, no distance).
+// `env` may be null: then only the stored distances are used.
 // Rows that never executed: SPL and SoftSPL 0 (they count as failures in
 // the means over all episodes), no distance.
 RunMeasures run_measures(const store::EpisodeRow& e, const store::TaskKey& key, double reference_m,

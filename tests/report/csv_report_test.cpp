@@ -195,9 +195,10 @@ TEST(Coverage, ArithmeticOnAHandBuiltStore) {
   EXPECT_LE(lo, 5.0 / 16);
   EXPECT_GE(hi, 5.0 / 16);
   EXPECT_LT(hi - lo, 1.0);
-  // One pair: its Wilson interval; no environment file stored: no SoftSPL or distance (empty cells).
+  // One pair: its Wilson interval; the distance to the goal is the stored one (0.3 m for the
+  // sample's successes), which needs no environment file.
   EXPECT_EQ(table[1][col("success_rate_lo")], num(wilson(2, 2).lo));
-  EXPECT_EQ(table[1][col("mean_goal_distance_m")], "");
+  EXPECT_EQ(table[1][col("mean_goal_distance_m")], "0.3");
   for (const auto* c : {"mean_spl_lo", "mean_spl_hi", "mean_soft_spl", "mean_soft_spl_lo", "mean_soft_spl_hi",
                         "goal_distance_lo_m", "goal_distance_hi_m"})
     EXPECT_LT(col(c), table[0].size());
