@@ -93,7 +93,7 @@ void add_plan_fields(nlohmann::json& j, const plan::Plan& p, const std::vector<s
   j["plan_accepted"] = p.validation.accepted;
 }
 
-// About 90 lines: load, choose commands (given or planned), run, write the
+// Long (about 105 lines): load, choose commands (given or planned), run, write the
 // outputs asked for; the output builders are apart above.
 int run_episode(const EpisodeArgs& a) {
   const auto env = load::load_environment(a.env);  // a.env, a.catalog_dir: resolved by the caller

@@ -178,6 +178,9 @@ nlohmann::json summary_json(const experiment::Spec& spec, const std::string& db_
                         {"interrupted", sum.interrupted}};
 }
 
+// Long (about 105 lines): the run command's sequence (load, open or create
+// the store with its checks, dry run, the runner with its progress line,
+// the summary) in order; each step's work is in the library.
 int run_experiment(const RunArgs& a) {
   load::ExperimentOptions lo;
   lo.catalog_dir = a.catalog_dir;  // resolved by the caller (catalog_paths.hpp)

@@ -45,6 +45,10 @@ double arc_distance(double a, double lo, double hi) {
 }
 }  // namespace
 
+// Long (about 130 lines): the mediator's rules in the order they apply (the
+// corridor test of echoes, the search for a clear direction nearest the
+// goal's with its hysteresis, then the speed limits: free distance, braking,
+// vergence, turning), each a short commented block over the same scan.
 MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& ring, const sensors::SonarScan& scan,
                        const MediatorInput& in) {
   const auto& m = p.mediator;

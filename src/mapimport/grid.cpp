@@ -163,6 +163,9 @@ int label_pieces(int W, int H, const std::vector<int>& cls, const std::vector<st
 
 }  // namespace
 
+// Long (about 115 lines): the polygonizer's steps in order (edge walls,
+// pockets filled, classes and cut columns, the boundary, holes cut, pieces
+// traced), sharing the cell arrays they build.
 Polygons polygonize(const Grid& g) {
   const int W = g.width, H = g.height;
   if (W <= 0 || H <= 0 || g.blocked.size() != static_cast<size_t>(W) * H)

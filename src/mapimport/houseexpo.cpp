@@ -50,6 +50,8 @@ geo::Ring clean_ring(geo::Ring r) {
 
 }  // namespace
 
+// Long (about 90 lines): read the JSON with located errors, then the outline,
+// the rooms as starts and goals and the notes, in the file's order.
 Imported import_houseexpo(const std::string& path, const HouseExpoOptions& opt) {
   const std::string text = read_bytes(path);
   json j;

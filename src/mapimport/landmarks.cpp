@@ -74,6 +74,8 @@ class PointHash {
 
 }  // namespace
 
+// Long (about 90 lines): the three kinds of landmark (door jambs, wall
+// signs, corners) in turn, sharing the wall list and the spacing index.
 std::vector<world::Landmark> auto_landmarks(const world::Environment& env, const LandmarkOptions& opt) {
   std::vector<Corner> corners;
   std::vector<Wall> walls;

@@ -218,6 +218,11 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
   return out;
 }
 
+// Long (about 245 lines): the lazy A* in one place. Its pieces (candidates,
+// the simulated edge, the optimistic gap, expansion, the bound check, the
+// goal test with validation) are lambdas over the search's shared state (open
+// list, nodes, best places, the Plan's counters), so the proofs of no_plan can
+// be read against one body; docs/planner.md walks through it.
 Plan Planner::search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
                      std::uint64_t pair_seed, int length_limit) const {
   Plan out;

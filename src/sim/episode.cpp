@@ -98,6 +98,10 @@ sensors::ImageObservation look(const Simulator& sim, const std::vector<const wor
 
 }  // namespace
 
+// Long (about 200 lines): one command's control loop, per period sense
+// (sonar, cameras), track, decide (the primitive and the mediator), act (the
+// joints' sub-steps) and collide (swept disc), then its termination tests; the
+// per-period state stays in locals of this one hot loop.
 CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng, std::vector<TraceRow>* trace,
                                      int command_index, std::uint64_t step_budget) const {
   check(cmd);
