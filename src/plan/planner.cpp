@@ -218,16 +218,253 @@ Validation Planner::validate(const world::Start& start, const world::Goal& goal,
   return out;
 }
 
-// Long (about 245 lines): the lazy A* in one place. Its pieces (candidates,
-// the simulated edge, the optimistic gap, expansion, the bound check, the
-// goal test with validation) are lambdas over the search's shared state (open
-// list, nodes, best places, the Plan's counters), so the proofs of no_plan can
-// be read against one body; docs/planner.md walks through it.
+// One lazy A* for a pair and a set (Planner::search). The open list holds
+// commands not yet simulated, each with an optimistic count of the commands
+// its plan needs in all (f). A command is simulated only when it reaches the
+// top; the state it ends in is then expanded at once, which costs no
+// simulation (its commands are queued). `out` collects the counters.
+struct Planner::Search {
+  struct Pending {
+    int parent;  // node the command starts from
+    sim::Command cmd;
+  };
+  // (f, deeper first, the target's distance from the goal, cost driven so
+  // far, first queued). f is admissible (the proofs rest on it); within one f
+  // the command whose target is nearest the goal goes first, since a command
+  // ends near its target whatever its bound allows.
+  using Item = std::tuple<int, int, double, double, int>;
+
+  const Planner& pl;
+  const world::Environment& env;
+  const world::Start& start;
+  const world::Goal& goal;
+  const std::vector<std::string>& set;
+  std::uint64_t pair_seed;
+  bool moving;  // some landmark moves: places include time, end radii do not hold
+  double D;     // m, the farthest one command of the set moves the robot
+  int K;        // the command bound
+  Plan& out;
+
+  std::vector<Node> nodes;
+  std::vector<Pending> pending;
+  std::unordered_map<Place, int, PlaceHash> depth_of;  // place -> lowest depth it was reached at
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  std::vector<Candidate> found;
+
+  double gap(const sim::RobotState& s) const {
+    return std::max(0.0, std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) - goal.radius);
+  }
+  bool in_goal(const sim::RobotState& s) const { return std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) <= goal.radius; }
+  // Admissible: a command moves the robot at most D, and every plan from a
+  // state needs at least one more command.
+  int h(const sim::RobotState& s) const {
+    return D > 0 ? std::max(1, static_cast<int>(std::ceil(gap(s) / D - 1e-9))) : 1;
+  }
+  int commands_to(double gap_m) const { return D > 0 ? static_cast<int>(std::ceil(gap_m / D - 1e-9)) : 0; }
+  Place place(const sim::RobotState& s) const {
+    const double qh = pl.bounds_.dedup_heading;
+    const long long turns = std::max(1LL, std::llround(2 * kPi / qh));
+    const long long ih = ((std::llround(wrap_pi(s.heading) / qh) % turns) + turns) % turns;  // -pi and pi: one cell
+    return Place{std::llround(s.x / pl.bounds_.dedup_xy), std::llround(s.y / pl.bounds_.dedup_xy), ih,
+                 moving ? std::llround(s.time / pl.bounds_.dedup_time) : 0};
+  }
+
+  // Candidate commands from a state: each primitive of the set on each visible
+  // landmark (pairs of nearby landmarks for two-landmark primitives), nearest
+  // first, every primitive of the set for each landmark.
+  std::vector<sim::Command> candidates(const sim::RobotState& s) const {
+    const auto vis = pl.visible_landmarks(s);
+    std::vector<std::pair<size_t, sim::Command>> ranked;  // (rank of the farther landmark used, command)
+    for (const auto& pname : set) {
+      const auto* e = pl.sim_.catalog().find(pname);
+      // Goals are positions: a primitive that only turns cannot bring one closer.
+      if (!e || !e->impl->moves()) continue;
+      if (e->impl->landmark_count() == 1) {
+        for (size_t i = 0; i < vis.size(); ++i) ranked.push_back({i, {pname, {vis[i]}}});
+      } else if (e->impl->landmark_count() == 2) {
+        for (size_t i = 0; i < vis.size(); ++i)
+          for (size_t j = i + 1; j < vis.size(); ++j) {
+            const auto* a = env.find_landmark(vis[i]);
+            const auto* b = env.find_landmark(vis[j]);
+            const double w = (world::landmark_position(*a, s.time) - world::landmark_position(*b, s.time)).norm();
+            if (w > 2 * pl.sim_.profile().radius && w < pl.bounds_.max_gap) ranked.push_back({j, {pname, {vis[i], vis[j]}}});
+          }
+      }
+    }
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<sim::Command> cmds;
+    for (auto& [r, c] : ranked) {
+      if (static_cast<int>(cmds.size()) >= pl.bounds_.max_candidates) break;
+      cmds.push_back(std::move(c));
+    }
+    return cmds;
+  }
+
+  EdgeCache::Edge edge(const sim::RobotState& from, const sim::Command& c) {
+    EdgeCache::Edge e;
+    auto simulate = [&] {
+      sim::RobotState s = from;
+      const auto r = pl.sim_.run_command(s, c, nullptr, nullptr, 0);
+      g_simulated_steps.fetch_add(r.steps, std::memory_order_relaxed);
+      return EdgeCache::Edge{r.outcome, s, r.path_length, r.duration, r.min_clearance, r.steps};
+    };
+    const bool hit = pl.cache_ ? pl.cache_->get_or_compute(state_key(from) + "|" + sim::to_string(c), e, simulate)
+                               : (e = simulate(), false);
+    ++(hit ? out.cache_hits : out.cache_misses);
+    out.sim_steps += e.steps;  // counted whether cached or not: the budget must not depend on other tasks
+    return e;
+  }
+
+  // A command's target point at time t: its landmark, or the midpoint of two.
+  world::Vec2 target(const sim::Command& c, double t) const {
+    std::vector<const world::Landmark*> ls;
+    for (const auto& id : c.landmarks) ls.push_back(env.find_landmark(id));
+    return pl.sim_.target_point(ls, t);
+  }
+  double target_gap(const Node& from, const sim::Command& c) const {
+    const world::Vec2 t = target(c, from.state.time);
+    return std::max(0.0, std::hypot(t.x() - goal.at.x(), t.y() - goal.at.y()) - goal.radius);
+  }
+  double end_radius(const sim::Command& c) const {
+    const auto* e = pl.sim_.catalog().find(c.primitive);
+    return e->impl->end_radius(e->params, pl.sim_.profile().tracking_range);
+  }
+  // What a command could do at best: end within its end radius of its target
+  // (landmarks standing still), and never farther than D from where it starts.
+  double optimistic_gap(const Node& from, const sim::Command& c, double to_target_gap) const {
+    double g = std::max(0.0, gap(from.state) - D);
+    if (!moving) g = std::max(g, to_target_gap - end_radius(c));
+    return g;
+  }
+
+  void expand(int idx) {
+    ++out.expansions;
+    const int d = nodes[idx].depth + 1;
+    for (auto& c : candidates(nodes[idx].state)) {
+      const double tg = target_gap(nodes[idx], c);
+      const int f = d + commands_to(optimistic_gap(nodes[idx], c, tg));
+      if (f > K) continue;  // no plan through it within the bound
+      pending.push_back({idx, std::move(c)});
+      open.emplace(f, -d, tg, nodes[idx].cost, static_cast<int>(pending.size()) - 1);
+    }
+  }
+
+  std::vector<sim::Command> rebuild(int idx, const sim::Command& last) const {
+    std::vector<sim::Command> cmds{last};
+    for (int i = idx; nodes[i].parent >= 0; i = nodes[i].parent) cmds.push_back(nodes[i].via);
+    std::reverse(cmds.begin(), cmds.end());
+    return cmds;
+  }
+
+  // The model's bounds (Primitive::reach, end_radius): a command beyond them
+  // is not counted (and the first such is kept as an example).
+  bool beyond_bounds(const Node& from, const sim::Command& c, const EdgeCache::Edge& e) {
+    const world::Vec2 t = target(c, e.end.time);
+    const double moved = std::hypot(e.end.x - from.state.x, e.end.y - from.state.y);
+    const double off = std::hypot(e.end.x - t.x(), e.end.y - t.y());
+    const double R = end_radius(c);
+    if (!(moved > D + 1e-9 || (!moving && off > R + 1e-9))) return false;
+    if (out.excluded++ == 0)
+      out.excluded_example = fmt::format("{} ended {:.2f} m from its target after moving {:.2f} m (bounds {:.2f} m, {:.2f} m)",
+                                         sim::to_string(c), off, moved, R, D);
+    return true;
+  }
+
+  // A complete candidate, judged from the true start under noise. True when
+  // the search is done: candidates come in order of length, so none later can
+  // beat an accepted plan that no run failed. (The sequential test stops an
+  // accepted run at the successes it needs, so no failure means the highest
+  // lower bound there is.)
+  bool take_candidate(int idx, const sim::Command& c) {
+    Candidate cand{rebuild(idx, c), {}, ""};
+    cand.v = pl.validate(start, goal, cand.commands, pair_seed);
+    ++out.candidates;
+    out.rollouts += static_cast<std::uint64_t>(pl.bounds_.validate_noise ? cand.v.runs : 0);
+    out.rollout_steps += cand.v.steps;
+    out.sim_steps += cand.v.steps;
+    bool done = false;
+    if (cand.v.nominal_reached) {
+      found.push_back(std::move(cand));
+      const auto& v = found.back().v;
+      if (v.accepted && v.successes == v.runs) done = true;
+    }
+    return done || out.candidates >= pl.bounds_.max_validated;
+  }
+
+  void run(const sim::RobotState& s0) {
+    out.best_distance_m = gap(s0);
+    nodes.reserve(1024);
+    nodes.push_back({s0, 0, 0.0, -1, {}});
+    depth_of[place(s0)] = 0;
+    if (h(s0) <= K) expand(0);
+    while (!open.empty()) {
+      const int pi = std::get<4>(open.top());
+      open.pop();
+      if (out.sim_steps >= pl.bounds_.max_plan_steps) {
+        out.budget = "max_plan_steps";
+        return;
+      }
+      const int idx = pending[pi].parent;
+      const sim::Command c = pending[pi].cmd;
+      const Node from = nodes[idx];  // a copy: expand() may grow `nodes`
+      const auto e = edge(from.state, c);
+      if (e.outcome != sim::Outcome::reached || beyond_bounds(from, c, e)) continue;
+      out.best_distance_m = std::min(out.best_distance_m, gap(e.end));
+      const int d = from.depth + 1;
+      if (in_goal(e.end) && take_candidate(idx, c)) return;
+      if (d + h(e.end) > K) continue;  // cannot reach the goal within the bound from there
+      const Place p = place(e.end);
+      auto it = depth_of.find(p);
+      if (it != depth_of.end() && it->second <= d) continue;
+      if (out.expansions >= pl.bounds_.max_expansions) {
+        out.budget = "max_expansions";
+        return;
+      }
+      depth_of[p] = d;
+      nodes.push_back({e.end, d, from.cost + e.path_length, idx, c});
+      expand(static_cast<int>(nodes.size()) - 1);
+    }
+  }
+
+  // The status and its words: the best candidate found, else unknown (a
+  // budget ran out), else proved none within the bound.
+  void conclude() {
+    if (!found.empty()) {
+      const auto best = std::min_element(found.begin(), found.end(), better);
+      out.status = Status::found;
+      out.commands = best->commands;
+      out.validation = best->v;
+      out.nominal_path_length_m = best->v.nominal_path_length_m;
+      out.nominal_time_s = best->v.nominal_time_s;
+      out.budget.clear();
+      out.detail = fmt::format("{} command{}, {}/{} validation runs reached the goal (lower bound {:.2f}{}); {} candidate{} "
+                               "after {} expansions",
+                               out.commands.size(), out.commands.size() == 1 ? "" : "s", best->v.successes, best->v.runs,
+                               best->v.lower, best->v.accepted ? ", accepted" : ", below planner.min_success",
+                               out.candidates, out.candidates == 1 ? "" : "s", out.expansions);
+      return;
+    }
+    if (!out.budget.empty()) {
+      out.status = Status::budget_exhausted;
+      out.detail = fmt::format("unknown: the budget {} ran out after {} expansions and {} control steps; closest "
+                               "approach {:.2f} m from the goal",
+                               out.budget, out.expansions, out.sim_steps, out.best_distance_m);
+      return;
+    }
+    out.status = Status::no_plan;
+    out.detail = fmt::format("proved: no sequence of at most {} commands from [{}] ends inside the goal ({} states "
+                             "expanded; closest approach {:.2f} m{})",
+                             K, fmt::join(set, ", "), out.expansions, out.best_distance_m,
+                             out.excluded ? fmt::format("; {} commands beyond the model's bounds not counted, e.g. {}",
+                                                        out.excluded, out.excluded_example)
+                                          : "");
+  }
+};
+
 Plan Planner::search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
                      std::uint64_t pair_seed, int length_limit) const {
   Plan out;
   const auto& env = sim_.world().env();
-  const bool moving = has_moving(env);
 
   // The reference first: a goal the disc cannot reach is not searched.
   const auto ref = geo::shortest_path(fs_, start.at, goal.at);
@@ -239,7 +476,6 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
   }
   out.reference_length_m = ref.length_m;
   out.max_commands = command_bound(ref.length_m);
-  const int K = std::min(out.max_commands, length_limit);
 
   const sim::RobotState s0 = sim::start_state(start);
   if (visible_landmarks(s0).empty()) {
@@ -248,223 +484,10 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     return out;
   }
 
-  const double D = reach(set);
-  auto gap = [&](const sim::RobotState& s) {
-    return std::max(0.0, std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) - goal.radius);
-  };
-  auto in_goal = [&](const sim::RobotState& s) { return std::hypot(s.x - goal.at.x(), s.y - goal.at.y()) <= goal.radius; };
-  // Admissible: a command moves the robot at most D, and every plan from a
-  // state needs at least one more command.
-  auto h = [&](const sim::RobotState& s) {
-    return D > 0 ? std::max(1, static_cast<int>(std::ceil(gap(s) / D - 1e-9))) : 1;
-  };
-  auto place = [&](const sim::RobotState& s) {
-    const double qh = bounds_.dedup_heading;
-    const long long turns = std::max(1LL, std::llround(2 * kPi / qh));
-    const long long ih = ((std::llround(wrap_pi(s.heading) / qh) % turns) + turns) % turns;  // -pi and pi: one cell
-    return Place{std::llround(s.x / bounds_.dedup_xy), std::llround(s.y / bounds_.dedup_xy), ih,
-                 moving ? std::llround(s.time / bounds_.dedup_time) : 0};
-  };
-
-  // Candidate commands from a state: each primitive of the set on each visible
-  // landmark (pairs of nearby landmarks for two-landmark primitives), nearest
-  // first, every primitive of the set for each landmark.
-  auto candidates = [&](const sim::RobotState& s) {
-    const auto vis = visible_landmarks(s);
-    std::vector<std::pair<size_t, sim::Command>> ranked;  // (rank of the farther landmark used, command)
-    for (const auto& pname : set) {
-      const auto* e = sim_.catalog().find(pname);
-      // Goals are positions: a primitive that only turns cannot bring one closer.
-      if (!e || !e->impl->moves()) continue;
-      if (e->impl->landmark_count() == 1) {
-        for (size_t i = 0; i < vis.size(); ++i) ranked.push_back({i, {pname, {vis[i]}}});
-      } else if (e->impl->landmark_count() == 2) {
-        for (size_t i = 0; i < vis.size(); ++i)
-          for (size_t j = i + 1; j < vis.size(); ++j) {
-            const auto* a = env.find_landmark(vis[i]);
-            const auto* b = env.find_landmark(vis[j]);
-            const double w = (world::landmark_position(*a, s.time) - world::landmark_position(*b, s.time)).norm();
-            if (w > 2 * sim_.profile().radius && w < bounds_.max_gap) ranked.push_back({j, {pname, {vis[i], vis[j]}}});
-          }
-      }
-    }
-    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<sim::Command> cmds;
-    for (auto& [r, c] : ranked) {
-      if (static_cast<int>(cmds.size()) >= bounds_.max_candidates) break;
-      cmds.push_back(std::move(c));
-    }
-    return cmds;
-  };
-
-  auto edge = [&](const sim::RobotState& from, const sim::Command& c) {
-    EdgeCache::Edge e;
-    auto simulate = [&] {
-      sim::RobotState s = from;
-      const auto r = sim_.run_command(s, c, nullptr, nullptr, 0);
-      g_simulated_steps.fetch_add(r.steps, std::memory_order_relaxed);
-      return EdgeCache::Edge{r.outcome, s, r.path_length, r.duration, r.min_clearance, r.steps};
-    };
-    const bool hit = cache_ ? cache_->get_or_compute(state_key(from) + "|" + sim::to_string(c), e, simulate)
-                            : (e = simulate(), false);
-    ++(hit ? out.cache_hits : out.cache_misses);
-    out.sim_steps += e.steps;  // counted whether cached or not: the budget must not depend on other tasks
-    return e;
-  };
-
-  // Lazy A*: the open list holds commands not yet simulated, each with an
-  // optimistic count of the commands its plan needs in all (f). A command is
-  // simulated only when it reaches the top; the state it ends in is then
-  // expanded at once, which costs no simulation (its commands are queued).
-  struct Pending {
-    int parent;       // node the command starts from
-    sim::Command cmd;
-  };
-  std::vector<Node> nodes;
-  std::vector<Pending> pending;
-  std::unordered_map<Place, int, PlaceHash> depth_of;  // place -> lowest depth it was reached at
-  // (f, deeper first, the target's distance from the goal, cost driven so
-  // far, first queued). f is admissible (the proofs rest on it); within one f
-  // the command whose target is nearest the goal goes first, since a command
-  // ends near its target whatever its bound allows.
-  using Item = std::tuple<int, int, double, double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  auto commands_to = [&](double gap_m) { return D > 0 ? static_cast<int>(std::ceil(gap_m / D - 1e-9)) : 0; };
-  // A command's target point at time t: its landmark, or the midpoint of two.
-  auto target = [&](const sim::Command& c, double t) {
-    std::vector<const world::Landmark*> ls;
-    for (const auto& id : c.landmarks) ls.push_back(env.find_landmark(id));
-    return sim_.target_point(ls, t);
-  };
-  auto target_gap = [&](const Node& from, const sim::Command& c) {
-    const world::Vec2 t = target(c, from.state.time);
-    return std::max(0.0, std::hypot(t.x() - goal.at.x(), t.y() - goal.at.y()) - goal.radius);
-  };
-  // What a command could do at best: end within its end radius of its target
-  // (landmarks standing still), and never farther than D from where it starts.
-  auto optimistic_gap = [&](const Node& from, const sim::Command& c, double to_target_gap) {
-    double g = std::max(0.0, gap(from.state) - D);
-    if (!moving) {
-      const auto* e = sim_.catalog().find(c.primitive);
-      g = std::max(g, to_target_gap - e->impl->end_radius(e->params, sim_.profile().tracking_range));
-    }
-    return g;
-  };
-  auto expand = [&](int idx) {
-    ++out.expansions;
-    const int d = nodes[idx].depth + 1;
-    for (auto& c : candidates(nodes[idx].state)) {
-      const double tg = target_gap(nodes[idx], c);
-      const int f = d + commands_to(optimistic_gap(nodes[idx], c, tg));
-      if (f > K) continue;  // no plan through it within the bound
-      pending.push_back({idx, std::move(c)});
-      open.emplace(f, -d, tg, nodes[idx].cost, static_cast<int>(pending.size()) - 1);
-    }
-  };
-  out.best_distance_m = gap(s0);
-  nodes.reserve(1024);
-  nodes.push_back({s0, 0, 0.0, -1, {}});
-  depth_of[place(s0)] = 0;
-  if (h(s0) <= K) expand(0);
-
-  std::vector<Candidate> found;
-  bool done = false;
-  auto rebuild = [&](int idx, const sim::Command& last) {
-    std::vector<sim::Command> cmds{last};
-    for (int i = idx; nodes[i].parent >= 0; i = nodes[i].parent) cmds.push_back(nodes[i].via);
-    std::reverse(cmds.begin(), cmds.end());
-    return cmds;
-  };
-
-  while (!open.empty() && !done) {
-    const int pi = std::get<4>(open.top());
-    open.pop();
-    if (out.sim_steps >= bounds_.max_plan_steps) {
-      out.budget = "max_plan_steps";
-      break;
-    }
-    const int idx = pending[pi].parent;
-    const sim::Command c = pending[pi].cmd;
-    const Node from = nodes[idx];  // a copy: expand() may grow `nodes`
-    const auto e = edge(from.state, c);
-    if (e.outcome != sim::Outcome::reached) continue;
-    {  // The model's bounds (Primitive::reach, end_radius): a command beyond them is not counted.
-      const auto* pe = sim_.catalog().find(c.primitive);
-      const world::Vec2 t = target(c, e.end.time);
-      const double moved = std::hypot(e.end.x - from.state.x, e.end.y - from.state.y);
-      const double off = std::hypot(e.end.x - t.x(), e.end.y - t.y());
-      const double R = pe->impl->end_radius(pe->params, sim_.profile().tracking_range);
-      if (moved > D + 1e-9 || (!moving && off > R + 1e-9)) {
-        if (out.excluded++ == 0)
-          out.excluded_example = fmt::format("{} ended {:.2f} m from its target after moving {:.2f} m (bounds {:.2f} m, {:.2f} m)",
-                                             sim::to_string(c), off, moved, R, D);
-        continue;
-      }
-    }
-    out.best_distance_m = std::min(out.best_distance_m, gap(e.end));
-    const int d = from.depth + 1;
-    if (in_goal(e.end)) {
-      // A complete candidate: judged from the true start under noise.
-      Candidate cand{rebuild(idx, c), {}, ""};
-      cand.v = validate(start, goal, cand.commands, pair_seed);
-      ++out.candidates;
-      out.rollouts += static_cast<std::uint64_t>(bounds_.validate_noise ? cand.v.runs : 0);
-      out.rollout_steps += cand.v.steps;
-      out.sim_steps += cand.v.steps;
-      if (cand.v.nominal_reached) {
-        found.push_back(std::move(cand));
-        // Candidates come in order of length, so none later can beat an
-        // accepted plan that no run failed: stop there. (The sequential test
-        // stops an accepted run at the successes it needs, so no failure
-        // means the highest lower bound there is.)
-        const auto& v = found.back().v;
-        if (v.accepted && v.successes == v.runs) done = true;
-      }
-      if (out.candidates >= bounds_.max_validated) done = true;
-      if (done) break;
-    }
-    if (d + h(e.end) > K) continue;  // cannot reach the goal within the bound from there
-    const Place p = place(e.end);
-    auto it = depth_of.find(p);
-    if (it != depth_of.end() && it->second <= d) continue;
-    if (out.expansions >= bounds_.max_expansions) {
-      out.budget = "max_expansions";
-      break;
-    }
-    depth_of[p] = d;
-    nodes.push_back({e.end, d, from.cost + e.path_length, idx, c});
-    expand(static_cast<int>(nodes.size()) - 1);
-  }
-
-  if (!found.empty()) {
-    const auto best = std::min_element(found.begin(), found.end(), better);
-    out.status = Status::found;
-    out.commands = best->commands;
-    out.validation = best->v;
-    out.nominal_path_length_m = best->v.nominal_path_length_m;
-    out.nominal_time_s = best->v.nominal_time_s;
-    out.budget.clear();
-    out.detail = fmt::format("{} command{}, {}/{} validation runs reached the goal (lower bound {:.2f}{}); {} candidate{} "
-                             "after {} expansions",
-                             out.commands.size(), out.commands.size() == 1 ? "" : "s", best->v.successes, best->v.runs,
-                             best->v.lower, best->v.accepted ? ", accepted" : ", below planner.min_success",
-                             out.candidates, out.candidates == 1 ? "" : "s", out.expansions);
-    return out;
-  }
-  if (!out.budget.empty()) {
-    out.status = Status::budget_exhausted;
-    out.detail = fmt::format("unknown: the budget {} ran out after {} expansions and {} control steps; closest "
-                             "approach {:.2f} m from the goal",
-                             out.budget, out.expansions, out.sim_steps, out.best_distance_m);
-    return out;
-  }
-  out.status = Status::no_plan;
-  out.detail = fmt::format("proved: no sequence of at most {} commands from [{}] ends inside the goal ({} states "
-                           "expanded; closest approach {:.2f} m{})",
-                           K, fmt::join(set, ", "), out.expansions, out.best_distance_m,
-                           out.excluded ? fmt::format("; {} commands beyond the model's bounds not counted, e.g. {}",
-                                                      out.excluded, out.excluded_example)
-                                        : "");
+  Search s{*this, env, start, goal, set, pair_seed, has_moving(env), reach(set),
+           std::min(out.max_commands, length_limit), out, {}, {}, {}, {}, {}};
+  s.run(s0);
+  s.conclude();
   return out;
 }
 

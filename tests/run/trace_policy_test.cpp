@@ -78,7 +78,9 @@ TEST(TracePolicy, FailuresKeepsTheFirstOfEachOutcomeAndOneSuccessWithoutChanging
     // The same samples whichever policy kept them.
     for (const auto& [rep, pts] : failures[i].traces)
       for (const auto& [rep2, pts2] : all[i].traces)
-        if (rep == rep2) EXPECT_EQ(pts.size(), pts2.size());
+        if (rep == rep2) {
+          EXPECT_EQ(pts.size(), pts2.size());
+        }
     for (const auto& e : none[i].episodes) {
       const bool ran = none[i].plan.status == "found";
       if (ran && !e.success) {
@@ -92,8 +94,12 @@ TEST(TracePolicy, FailuresKeepsTheFirstOfEachOutcomeAndOneSuccessWithoutChanging
         EXPECT_EQ(e.failed_command, -1);
         EXPECT_TRUE(std::isnan(e.failure_x));
       }
-      if (ran) EXPECT_TRUE(std::isfinite(e.goal_distance_m)) << e.outcome;
-      if (e.success) EXPECT_LE(e.goal_distance_m, 1.5);  // stopped inside (or at) the goal disc
+      if (ran) {
+        EXPECT_TRUE(std::isfinite(e.goal_distance_m)) << e.outcome;
+      }
+      if (e.success) {
+        EXPECT_LE(e.goal_distance_m, 1.5);  // stopped inside (or at) the goal disc
+      }
     }
   }
   EXPECT_GT(failed, 0) << "the sweep has no failed execution to check";
@@ -103,7 +109,9 @@ TEST(TracePolicy, ACountKeepsTheFirstRepetitions) {
   auto spec = failing(3);
   spec.traces = 2;
   for (const auto& r : run_all(spec))
-    if (r.plan.status == "found") EXPECT_EQ(traced(r), (std::set<int>{0, 1})) << r.task_id;
+    if (r.plan.status == "found") {
+      EXPECT_EQ(traced(r), (std::set<int>{0, 1})) << r.task_id;
+    }
 }
 
 TEST(TracePolicy, TheExperimentFileNamesThePolicy) {

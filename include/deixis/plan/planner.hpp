@@ -146,6 +146,7 @@ class Planner {
                       std::uint64_t pair_seed) const;
 
  private:
+  struct Search;  // one lazy A* (planner.cpp)
   // length_limit: no plan longer than this is wanted (a subset already has a perfect one that long).
   Plan search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
               std::uint64_t pair_seed, int length_limit) const;
