@@ -77,6 +77,8 @@ deixis_module(world DEPS deixis_geometry)
 deixis_module(render DEPS deixis_world)
 # Foreign map formats -> environments (plain data in, world::Environment out).
 deixis_module(mapimport DEPS deixis_world PRIVATE_DEPS nlohmann_json::nlohmann_json PNG::PNG)
+# Families of generated environments (world::Environment out; docs/generate.md).
+deixis_module(generate DEPS deixis_mapimport)
 # The engine: no file formats, no database.
 deixis_module(robot DEPS deixis_common)
 deixis_module(sensors DEPS deixis_world deixis_robot)
@@ -96,16 +98,18 @@ deixis_module(experiment DEPS deixis_plan nlohmann_json::nlohmann_json)
 # The commands' JSON form (the text form is sim's), for the edges below.
 deixis_module(format DEPS deixis_sim nlohmann_json::nlohmann_json)
 # Edges: files, storage, execution, reports.
-deixis_module(load DEPS deixis_experiment deixis_mapimport PRIVATE_DEPS yaml-cpp)
+deixis_module(load DEPS deixis_experiment deixis_mapimport deixis_generate PRIVATE_DEPS yaml-cpp)
 deixis_module(store DEPS deixis_common nlohmann_json::nlohmann_json PRIVATE_DEPS SQLite::SQLite3)
 deixis_module(run DEPS deixis_load deixis_store deixis_format TBB::tbb)
 deixis_module(perf DEPS deixis_run)
 deixis_module(report DEPS deixis_store deixis_load deixis_render deixis_format nlohmann_json::nlohmann_json)
 deixis_module(paper DEPS deixis_load deixis_render)  # the paper's claims, reproduced (docs/paper-reproduction.md)
+# The landmark advisor (docs/advise.md): re-plans and re-runs pairs of a finished sweep.
+deixis_module(advise DEPS deixis_run deixis_render)
 include(src/report/assets.cmake)  # the HTML report's embedded scripts (web/)
 
 add_library(deixis_core INTERFACE)
-target_link_libraries(deixis_core INTERFACE deixis_report deixis_run deixis_perf deixis_paper)
+target_link_libraries(deixis_core INTERFACE deixis_report deixis_run deixis_perf deixis_paper deixis_advise)
 
 add_subdirectory(app)
 

@@ -189,7 +189,10 @@ int run_experiment(const RunArgs& a) {
       throw std::runtime_error(fmt::format("{}\n(run with --force to discard its results and start over, or use another --db)", e.what()));
     }
   }();
-  for (const auto& env : spec.environments) db.put_environment(env.name, env.file_hash, read_text(env.source_file));
+  for (const auto& env : spec.environments) {
+    const auto* gen = spec.generated_for(env.name);  // a family entry: its text is in the spec, not in a file
+    db.put_environment(env.name, env.file_hash, gen ? gen->yaml : read_text(env.source_file));
+  }
 
   run::RunOptions ro;
   ro.threads = a.threads;

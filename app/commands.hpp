@@ -17,5 +17,7 @@ void add_compare(CLI::App& app, int& exit_code);
 void add_reproduce(CLI::App& app, int& exit_code);
 void add_import(CLI::App& app, int& exit_code);
 void add_landmarks(CLI::App& app, int& exit_code);
+void add_generate(CLI::App& app, int& exit_code);
+void add_advise(CLI::App& app, int& exit_code);
 
 }  // namespace deixis::app

@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   deixis::app::add_reproduce(app, exit_code);
   deixis::app::add_import(app, exit_code);
   deixis::app::add_landmarks(app, exit_code);
+  deixis::app::add_generate(app, exit_code);
+  deixis::app::add_advise(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

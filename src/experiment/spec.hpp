@@ -27,6 +27,19 @@ struct EpisodeBudget {
   std::uint64_t max_steps = 200000;   // control periods per noisy execution
 };
 
+// An environment an experiment names by family (`{family: office, seeds: [0, 99]}`)
+// rather than by file: what made it, for the record (config, store, resume).
+struct GeneratedEnvironment {
+  std::string name;        // the environment's name
+  std::string family;      // generate::Family::name
+  std::uint64_t seed = 0;
+  int version = 0;         // the family's generator version
+  std::vector<std::pair<std::string, double>> params;  // every parameter (defaults included), sorted by name
+  std::string format;      // "": as generated; movingai | ros: written in that grid format and imported back
+  double cell_m = 0;       // m per cell of that format (0 without one)
+  std::string yaml;        // the environment file `deixis generate` would write; its hash is the file_hash
+};
+
 struct Spec {
   std::string name;         // experiment name (safe as a file name)
   std::string description;
@@ -34,7 +47,8 @@ struct Spec {
   std::string file_hash;    // hex hash of its bytes
 
   // Environments in listed order (glob matches sorted by path), each at most once.
-  std::vector<world::Environment> environments;  // source_file and file_hash set
+  std::vector<world::Environment> environments;  // file_hash set; source_file set for files ("" when generated)
+  std::vector<GeneratedEnvironment> generated;   // the generated ones among them, in listed order
   std::vector<std::string> primitive_sets;       // names, listed order
   std::string robot;                             // name or path as written
   std::string robot_file, robot_file_hash;       // resolved path, hex hash of its bytes
@@ -59,6 +73,13 @@ struct Spec {
 
   // Optional restriction of pairs: only these start / goal ids (empty: all).
   std::vector<std::string> starts, goals;
+
+  // The generated record of an environment, or nullptr for one read from a file.
+  const GeneratedEnvironment* generated_for(const std::string& env_name) const {
+    for (const auto& g : generated)
+      if (g.name == env_name) return &g;
+    return nullptr;
+  }
 };
 
 }  // namespace deixis::experiment

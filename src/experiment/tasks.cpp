@@ -125,6 +125,16 @@ std::string config_json(const Spec& spec) {
   // Listing order does not change any task, so it does not change the config.
   auto& envs = j["environments"] = json::object();
   for (const auto& e : spec.environments) envs[e.name] = e.file_hash;
+  // Generated environments: what made them (absent for experiments of files only, so their configs stay as they were).
+  if (!spec.generated.empty()) {
+    auto& gen = j["generated"] = json::object();
+    for (const auto& g : spec.generated) {
+      json params = json::object();
+      for (const auto& [k, v] : g.params) params[k] = v;
+      gen[g.name] = {{"family", g.family}, {"seed", g.seed}, {"version", g.version}, {"params", params},
+                     {"format", g.format}, {"cell_m", g.cell_m}};
+    }
+  }
   auto& sets = j["primitive_sets"] = json::object();
   for (const auto& s : spec.primitive_sets) {
     const auto* prims = spec.catalog.find_set(s);

@@ -16,7 +16,9 @@
 #include "common/hash.hpp"
 #include "experiment/overrides.hpp"
 #include "experiment/tasks.hpp"
+#include "generate/generate.hpp"
 #include "load/environment_file.hpp"
+#include "load/environment_writer.hpp"
 #include "load/primitives_file.hpp"
 #include "load/robot_file.hpp"
 #include "load/yaml_reader.hpp"
@@ -147,7 +149,10 @@ struct EnvEntry {
   std::string file;
   YAML::Node node;  // the list item that named it
   std::string path; // its key path
+  std::optional<experiment::GeneratedEnvironment> gen;  // a family entry's environment (file: a display name)
 };
+
+constexpr long long kMaxFamilySeeds = 100000;  // environments one family entry may make
 
 // Reads an experiment file one section at a time, in the order the checks
 // need: the catalog and the robot first (everything else is checked against
@@ -186,6 +191,7 @@ class SpecReader {
   void read_sweep();           // a grid of values per parameter path
   void read_variants();        // explicit points (combinations a grid cannot express)
   std::vector<EnvEntry> read_environment_files();  // names, paths and globs
+  void read_family(const YAML::Node& item, const std::string& ip, std::vector<EnvEntry>& out);  // {family: ...}
   void resolve_environments(const std::vector<EnvEntry>& files);
   void read_pair_ids(const std::string& key, bool starts, std::vector<std::string>& out);
 
@@ -491,6 +497,7 @@ std::vector<EnvEntry> SpecReader::read_environment_files() {
     std::set<std::string> seen_files;
     const auto known = stems_in(opt.environments_dir);
     bool ok = read_seq(ctx, *n, "$.environments", [&](const YAML::Node& item, const std::string& ip) {
+      if (item.IsMap()) return read_family(item, ip, files);
       auto s = read_string(ctx, item, ip);
       if (!s) return;
       std::vector<std::string> matches;
@@ -531,15 +538,121 @@ std::vector<EnvEntry> SpecReader::read_environment_files() {
   return files;
 }
 
+// {family: F, seeds: [A, B] | seeds: A | seed_list: [...], params: {K: V}, format: movingai|ros, cell_size_m: M}:
+// one generated environment per seed (docs/generate.md), kept as the text `deixis generate` would write.
+void SpecReader::read_family(const YAML::Node& item, const std::string& ip, std::vector<EnvEntry>& out) {
+  MapReader e(ctx, item, ip);
+  std::string family;
+  const generate::Family* fam = nullptr;
+  if (auto f = e.get("family", true))
+    if (auto s = read_string(ctx, *f, ip + ".family")) {
+      family = *s;
+      fam = generate::find_family(family);
+      if (!fam) ctx.error(*f, ip + ".family", fmt::format("no family named '{}'{}", family, suggest(family, generate::family_names())));
+    }
+  std::vector<std::uint64_t> seeds;
+  const auto range = e.get("seeds", false), list = e.get("seed_list", false);
+  if (range && list) ctx.error(*list, ip + ".seed_list", "give seeds (a range [A, B] or one seed) or seed_list, not both");
+  if (!range && !list) ctx.error(item, ip, "a family entry needs seeds: [A, B] (inclusive), seeds: A, or seed_list: [...]");
+  auto seed_at = [&](const YAML::Node& n, const std::string& p) { return int_in(ctx, n, p, 0, 9000000000000000LL); };
+  if (range && !list) {
+    if (range->IsScalar()) {
+      if (auto v = seed_at(*range, ip + ".seeds")) seeds.push_back(static_cast<std::uint64_t>(*v));
+    } else if (range->IsSequence() && range->size() == 2) {
+      auto a = seed_at((*range)[0], ip + ".seeds[0]"), b = seed_at((*range)[1], ip + ".seeds[1]");
+      if (a && b) {
+        if (*a > *b) ctx.error(*range, ip + ".seeds", fmt::format("a seed range [A, B] needs A <= B, got [{}, {}]", *a, *b));
+        else if (*b - *a + 1 > kMaxFamilySeeds)
+          ctx.error(*range, ip + ".seeds", fmt::format("at most {} seeds per entry, got {}", kMaxFamilySeeds, *b - *a + 1));
+        else
+          for (long long v = *a; v <= *b; ++v) seeds.push_back(static_cast<std::uint64_t>(v));
+      }
+    } else {
+      ctx.error(*range, ip + ".seeds", fmt::format("expected an inclusive range [A, B] or one seed, got {} (a list of "
+                                                   "seeds is seed_list)", describe_type(*range)));
+    }
+  }
+  if (list) {
+    std::set<std::uint64_t> seen;
+    read_seq(ctx, *list, ip + ".seed_list", [&](const YAML::Node& n, const std::string& p) {
+      if (auto v = seed_at(n, p)) {
+        if (!seen.insert(static_cast<std::uint64_t>(*v)).second) ctx.error(n, p, fmt::format("seed {} is listed twice", *v));
+        else seeds.push_back(static_cast<std::uint64_t>(*v));
+      }
+    });
+  }
+  std::vector<std::pair<std::string, double>> params;
+  if (auto pn = e.get("params", false)) {
+    MapReader pr(ctx, *pn, ip + ".params");
+    for (const auto& [key, v] : pr.entries()) {
+      pr.get(key, false);
+      const std::string kp = ip + ".params." + key;
+      auto num = read_number(ctx, v, kp);
+      if (!num || !fam) continue;
+      try {
+        generate::resolve_params(*fam, {{key, *num}});
+        params.emplace_back(key, *num);
+      } catch (const Error& err) {
+        std::vector<std::string> known;
+        for (const auto& i : fam->params) known.push_back(i.name);
+        const bool unknown = std::none_of(known.begin(), known.end(), [&](const std::string& k) { return k == key; });
+        ctx.error(v, kp, unknown ? fmt::format("family {} has no parameter '{}'{}", fam->name, key, suggest(key, known))
+                                 : std::string(err.what()));
+      }
+    }
+    pr.finish();
+  }
+  std::string format;
+  if (auto fn = e.get("format", false))
+    if (auto s = read_string(ctx, *fn, ip + ".format")) {
+      if (*s != "movingai" && *s != "ros") ctx.error(*fn, ip + ".format", fmt::format("format must be movingai or ros, got '{}'", *s));
+      else format = *s;
+    }
+  double cell = 0;
+  if (auto cn = e.get("cell_size_m", false)) {
+    if (auto v = positive_up_to(ctx, *cn, ip + ".cell_size_m", 10.0)) cell = *v;
+    if (!e.has("format")) ctx.error(*cn, ip + ".cell_size_m", "cell_size_m is for a format: (movingai or ros)");
+  }
+  if (!format.empty() && cell == 0) cell = 0.1;
+  e.finish();
+  if (!fam || ctx.failed()) return;
+  for (const auto seed : seeds) {
+    try {
+      auto g = generate::generate(family, seed, params);
+      if (!format.empty()) g = generate::through_format(g, format, cell);
+      experiment::GeneratedEnvironment rec;
+      rec.name = g.env.name;
+      rec.family = g.family;
+      rec.seed = g.seed;
+      rec.version = g.version;
+      rec.params.assign(g.params.begin(), g.params.end());
+      rec.format = format;
+      rec.cell_m = cell;
+      rec.yaml = environment_yaml(g.env, generate::header_lines(g));
+      out.push_back({fmt::format("{}.yaml (family {}, seed {})", rec.name, family, seed), item, ip, std::move(rec)});
+    } catch (const Error& err) {
+      ctx.error(item, ip, fmt::format("family {} seed {}: {}", family, seed, err.what()));
+      return;
+    }
+  }
+}
+
 // Each environment checked for the experiment's robot (the largest radius).
 void SpecReader::resolve_environments(const std::vector<EnvEntry>& files) {
   const double radius = radii.empty() ? world::ValidationOptions{}.robot_radius : *radii.rbegin();
   std::map<std::string, std::string> names;  // environment name -> file
   for (const auto& f : files) {
-    auto c = check_environment_file(f.file, world::ValidationOptions{radius});
+    auto check = [&](const world::ValidationOptions& vo) {
+      return f.gen ? check_environment_text(f.gen->yaml, f.file, vo) : check_environment_file(f.file, vo);
+    };
+    auto c = check(world::ValidationOptions{radius});
+    if (c.env && f.gen) c.env->file_hash = hex64(stable_hash(f.gen->yaml));  // as the written file's would be
+    if (c.env && f.gen && names.count(c.env->name) && spec.generated_for(c.env->name) &&
+        spec.generated_for(c.env->name)->yaml == f.gen->yaml)
+      continue;  // the same environment named twice: once
     if (!c.env) {
       for (auto& d : c.problems) ctx.diagnostics().push_back(d);
-      const bool nominal_ok = check_environment_file(f.file).env.has_value();
+      const bool nominal_ok = check(world::ValidationOptions{}).env.has_value();
       ctx.error(f.node, f.path,
                 nominal_ok ? fmt::format("environment '{}' has no room for this experiment's robot (radius {} m): see above",
                                          f.file, radius)
@@ -551,6 +664,7 @@ void SpecReader::resolve_environments(const std::vector<EnvEntry>& files) {
                 fmt::format("environment name '{}' of {} is also the name of {}", c.env->name, f.file, it->second));
       continue;
     }
+    if (f.gen) spec.generated.push_back(*f.gen);
     spec.environments.push_back(std::move(*c.env));
   }
 }

@@ -65,3 +65,13 @@ mapimport::RosMapSpec read_ros_map_yaml(const std::string& path) {
 }
 
 }  // namespace deixis::load
+
+namespace deixis::load {
+
+std::string ros_map_yaml_text(const std::string& image, double resolution_m, geo::Vec2 origin_m) {
+  return fmt::format("image: {}\nresolution: {:.10g}\norigin: [{:.10g}, {:.10g}, 0.0]\nnegate: 0\noccupied_thresh: 0.65\n"
+                     "free_thresh: 0.196\nmode: trinary\n",
+                     image, resolution_m, origin_m.x(), origin_m.y());
+}
+
+}  // namespace deixis::load

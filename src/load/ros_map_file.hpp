@@ -11,4 +11,8 @@ namespace deixis::load {
 // The image path is resolved against the YAML's folder.
 mapimport::RosMapSpec read_ros_map_yaml(const std::string& path);
 
+// The YAML map_server reads for an image written with free 254 and blocked 0
+// (trinary, negate 0, thresholds 0.65 and 0.196); `image` relative to the YAML's folder.
+std::string ros_map_yaml_text(const std::string& image, double resolution_m, geo::Vec2 origin_m);
+
 }  // namespace deixis::load

@@ -45,6 +45,12 @@ std::vector<Scenario> read_movingai_scen(const std::string& path);
 // `pairs` of the scenarios, evenly spaced through them in (bucket, line) order; all when pairs <= 0.
 std::vector<Scenario> spread_over_buckets(std::vector<Scenario> s, int pairs);
 Imported import_movingai(const std::string& map_path, const MovingAiOptions& opt);
+// The same from text already read (lines without their line ends); the paths
+// name the texts in messages and notes. Scenarios are read when opt.scen_path is set.
+Grid parse_movingai_map(const std::vector<std::string>& lines, const std::string& path, double cell_size_m);
+std::vector<Scenario> parse_movingai_scen(const std::vector<std::string>& lines, const std::string& path);
+Imported import_movingai_lines(const std::vector<std::string>& map_lines, const std::string& map_path,
+                               const std::vector<std::string>& scen_lines, const MovingAiOptions& opt);
 
 // ---- ROS map_server (YAML + PGM/PNG). The YAML is read by load::read_ros_map_yaml.
 struct RosMapSpec {
@@ -67,6 +73,7 @@ struct GrayImage {
   std::vector<std::uint8_t> pixels;  // row 0 at the top; colour averaged over R, G, B
 };
 GrayImage read_image(const std::string& path);  // binary or ASCII PGM (P5, P2), or PNG
+GrayImage decode_image(const std::string& path, const std::string& bytes);  // the same from bytes; `path` names them
 Grid ros_grid(const RosMapSpec& spec, const GrayImage& img);
 Imported import_ros(const RosMapSpec& spec, const RosOptions& opt);
 

@@ -13,9 +13,12 @@
 namespace deixis::mapimport {
 
 Grid read_movingai_map(const std::string& path, double cell_size_m) {
+  return parse_movingai_map(read_lines(path), path, cell_size_m);
+}
+
+Grid parse_movingai_map(const std::vector<std::string>& lines, const std::string& path, double cell_size_m) {
   if (!(cell_size_m > 0) || !std::isfinite(cell_size_m))
     throw Error(ErrorKind::bad_input, fmt::format("the cell size must be a positive number of metres, got {}", cell_size_m));
-  const auto lines = read_lines(path);
   long height = -1, width = -1;
   size_t i = 0;
   bool map_seen = false;
@@ -74,8 +77,9 @@ Grid read_movingai_map(const std::string& path, double cell_size_m) {
   return g;
 }
 
-std::vector<Scenario> read_movingai_scen(const std::string& path) {
-  const auto lines = read_lines(path);
+std::vector<Scenario> read_movingai_scen(const std::string& path) { return parse_movingai_scen(read_lines(path), path); }
+
+std::vector<Scenario> parse_movingai_scen(const std::vector<std::string>& lines, const std::string& path) {
   std::vector<Scenario> out;
   size_t i = 0;
   while (i < lines.size() && lines[i].find_first_not_of(" \t") == std::string::npos) ++i;
@@ -155,14 +159,20 @@ std::vector<Scenario> spread_over_buckets(std::vector<Scenario> s, int pairs) {
 }
 
 Imported import_movingai(const std::string& map_path, const MovingAiOptions& opt) {
-  const Grid g = read_movingai_map(map_path, opt.cell_size_m);
+  return import_movingai_lines(read_lines(map_path), map_path,
+                               opt.scen_path.empty() ? std::vector<std::string>{} : read_lines(opt.scen_path), opt);
+}
+
+Imported import_movingai_lines(const std::vector<std::string>& map_lines, const std::string& map_path,
+                               const std::vector<std::string>& scen_lines, const MovingAiOptions& opt) {
+  const Grid g = parse_movingai_map(map_lines, map_path, opt.cell_size_m);
   Imported im = grid_environment(g, map_path);
   im.notes.insert(im.notes.begin(),
                   fmt::format("Imported from the Moving AI map {} ({} x {} cells, cell size {} m; . G S free, @ O T W "
                               "blocked; x east from the left column, y north from the bottom row).",
                               map_path, g.width, g.height, g.cell_size));
   if (opt.scen_path.empty()) return im;
-  const auto all = read_movingai_scen(opt.scen_path);
+  const auto all = parse_movingai_scen(scen_lines, opt.scen_path);
   for (const auto& s : all)
     if (s.map_width != g.width || s.map_height != g.height)
       fail(opt.scen_path, s.line, 1,

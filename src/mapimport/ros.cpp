@@ -95,8 +95,9 @@ GrayImage read_png(const std::string& path, const std::string& s) {
 
 }  // namespace
 
-GrayImage read_image(const std::string& path) {
-  const std::string s = read_bytes(path);
+GrayImage read_image(const std::string& path) { return decode_image(path, read_bytes(path)); }
+
+GrayImage decode_image(const std::string& path, const std::string& s) {
   if (s.size() >= 2 && s[0] == 'P' && (s[1] == '5' || s[1] == '2')) return read_pgm(path, s);
   if (s.size() >= 8 && std::memcmp(s.data(), "\x89PNG\r\n\x1a\n", 8) == 0) return read_png(path, s);
   fail(path, 1, 1, "not a PGM (P5 or P2) or PNG image");
