@@ -86,6 +86,12 @@ void add_advise(CLI::App& app, int& exit_code) {
   cmd->add_option("--reach", a->opt.reach_m, "A candidate is tried for a pair whose goal centre sees it within goal radius + this, m")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--sign-spacing", a->opt.candidates.sign_spacing_m, "Candidate wall signs: one per this much straight wall, m")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--separation", a->opt.separation_m, "Candidates keep this far from existing landmarks, m")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--score-max-expansions", a->opt.score_max_expansions, "Budget of each scoring search (expansions)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -19,9 +19,19 @@
 
 namespace deixis::advise {
 
+// --landmarks auto's options with a sign every metre of straight wall and 0.25 m between candidates.
+inline mapimport::LandmarkOptions dense_candidates() {
+  mapimport::LandmarkOptions o;
+  o.sign_spacing_m = 1.0;
+  o.min_separation_m = 0.25;
+  return o;
+}
+
 struct Options {
   int add = 1;                           // landmarks to propose
-  mapimport::LandmarkOptions candidates; // where candidates come from (door jambs, wall signs, corners)
+  // Where candidates come from: door jambs, corners, and wall signs denser than
+  // --landmarks auto places them (an imported map already has those).
+  mapimport::LandmarkOptions candidates = dense_candidates();
   double separation_m = 0.5;             // m: a candidate this close to an existing landmark is not one
   // A candidate can help a pair only when the pair's goal centre sees it
   // (sight line, facing side) within goal radius + this distance (m): the
