@@ -1,4 +1,4 @@
-# The overnight sweep (issue 15, item 5): 210 environments that no one drew and
+# The overnight sweep (issue 15, item 5): 200 environments that no one drew and
 # none of which is a committed file. Every one is generated from its family,
 # seed and parameters (docs/generate.md) when the experiment is loaded; 40 of
 # them go through the Moving AI or ROS map_server format first and are imported
@@ -8,7 +8,7 @@
 # environments table). Wall time on the 2-core machine and the cluster
 # projection: docs/cluster.md, "The overnight sweep".
 name: overnight
-description: 210 generated environments (office, home, maze, warehouse, rock field; 40 through Moving AI and ROS maps) x every primitive set
+description: 200 generated environments (office, home, maze, warehouse, rock field; 40 through Moving AI and ROS maps) x every primitive set
 environments:
   - {family: office, seeds: [0, 39]}
   - {family: home, seeds: [0, 39]}
