@@ -78,7 +78,7 @@ std::vector<Family> make_families() {
                 whole("docks", 3, 1, 30, "count", "dock doors (signs) in the south wall"),
                 pairs}});
   f.push_back({"rocks",
-               "a planetary rock field: convex-ish rocks of random size (some low, not blocking the view) scattered "
+               "a planetary rock field: star-shaped rocks of random size (some low, not blocking the view) scattered "
                "with a minimum gap; a landmark on each rock, goals beside rocks, camps as starts",
                1,
                {real("width_m", 30, 8, 300, "m", "field width (x)"),
