@@ -75,6 +75,9 @@ struct Candidate {
 
 }  // namespace
 
+// Long (about 210 lines): four steps in order (the sweep's pairs, the
+// candidates and their relevance, the CELF rounds, the confirmation) over one
+// set of pair records that each step annotates; a candidate for a split along them.
 Report advise(const experiment::Spec& spec, std::size_t env_index, const std::vector<store::TaskRecord>& tasks,
               const Options& opt) {
   const auto t0 = Clock::now();

@@ -194,6 +194,7 @@ void office(Random& r, const Params& p, Generated& out) {
 }
 
 // ---------------------------------------------------------------- home
+// Long (about 115 lines): split, doors, names, posters and goals share the room list and the canvas.
 void home(Random& r, const Params& p, Generated& out) {
   const int W = cells(p.at("width_m")), H = cells(p.at("depth_m")), w = cells(p.at("wall_m"));
   const int dw = cells(p.at("door_width_m")), minr = cells(p.at("min_room_m"));

@@ -540,6 +540,7 @@ std::vector<EnvEntry> SpecReader::read_environment_files() {
 
 // {family: F, seeds: [A, B] | seeds: A | seed_list: [...], params: {K: V}, format: movingai|ros, cell_size_m: M}:
 // one generated environment per seed (docs/generate.md), kept as the text `deixis generate` would write.
+// Long (about 95 lines): one located check per key of the entry, then the generation.
 void SpecReader::read_family(const YAML::Node& item, const std::string& ip, std::vector<EnvEntry>& out) {
   MapReader e(ctx, item, ip);
   std::string family;
