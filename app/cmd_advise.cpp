@@ -4,13 +4,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "advise/advise.hpp"
+#include "deixis/advise/advise.hpp"
 #include "app/commands.hpp"
 #include "app/usage_error.hpp"
-#include "experiment/overrides.hpp"
-#include "experiment/tasks.hpp"
-#include "load/experiment_file.hpp"
-#include "store/result_store.hpp"
+#include "deixis/experiment/overrides.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/store/result_store.hpp"
 
 namespace deixis::app {
 

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
-#include "perf/bench.hpp"
+#include "deixis/perf/bench.hpp"
 
 namespace deixis::app {
 

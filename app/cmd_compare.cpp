@@ -8,7 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
-#include "report/compare.hpp"
+#include "deixis/report/compare.hpp"
 
 namespace deixis::app {
 

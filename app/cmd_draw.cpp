@@ -4,8 +4,8 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
-#include "load/environment_file.hpp"
-#include "render/svg_map.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/render/svg_map.hpp"
 
 namespace deixis::app {
 

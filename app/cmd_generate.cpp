@@ -7,13 +7,13 @@
 #include "app/commands.hpp"
 #include "app/output.hpp"
 #include "app/usage_error.hpp"
-#include "common/diagnostic.hpp"
-#include "common/error.hpp"
-#include "experiment/overrides.hpp"
-#include "generate/generate.hpp"
-#include "load/environment_file.hpp"
-#include "load/environment_writer.hpp"
-#include "load/ros_map_file.hpp"
+#include "deixis/common/diagnostic.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/experiment/overrides.hpp"
+#include "deixis/generate/generate.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/environment_writer.hpp"
+#include "deixis/load/ros_map_file.hpp"
 
 namespace deixis::app {
 

@@ -4,9 +4,9 @@
 #include "app/commands.hpp"
 #include "app/map_options.hpp"
 #include "app/usage_error.hpp"
-#include "common/version.hpp"
-#include "load/ros_map_file.hpp"
-#include "mapimport/import.hpp"
+#include "deixis/common/version.hpp"
+#include "deixis/load/ros_map_file.hpp"
+#include "deixis/mapimport/import.hpp"
 
 namespace deixis::app {
 

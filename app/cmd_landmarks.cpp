@@ -3,8 +3,8 @@
 
 #include "app/commands.hpp"
 #include "app/map_options.hpp"
-#include "common/version.hpp"
-#include "load/environment_file.hpp"
+#include "deixis/common/version.hpp"
+#include "deixis/load/environment_file.hpp"
 
 namespace deixis::app {
 

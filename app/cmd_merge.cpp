@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
-#include "store/merge.hpp"
-#include "store/writer_lock.hpp"
+#include "deixis/store/merge.hpp"
+#include "deixis/store/writer_lock.hpp"
 
 namespace deixis::app {
 

@@ -8,13 +8,13 @@
 #include "app/commands.hpp"
 #include "app/planner_options.hpp"
 #include "app/usage_error.hpp"
-#include "experiment/overrides.hpp"
-#include "format/commands_json.hpp"
-#include "geometry/free_space.hpp"
-#include "load/environment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "plan/planner.hpp"
+#include "deixis/experiment/overrides.hpp"
+#include "deixis/format/commands_json.hpp"
+#include "deixis/geometry/free_space.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "deixis/plan/planner.hpp"
 
 namespace deixis::app {
 

@@ -17,9 +17,9 @@
 
 #include "app/commands.hpp"
 #include "app/output.hpp"
-#include "report/csv_report.hpp"
-#include "report/html_report.hpp"
-#include "store/result_store.hpp"
+#include "deixis/report/csv_report.hpp"
+#include "deixis/report/html_report.hpp"
+#include "deixis/store/result_store.hpp"
 
 namespace deixis::app {
 

@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
-#include "paper/reproduce.hpp"
+#include "deixis/paper/reproduce.hpp"
 
 namespace deixis::app {
 

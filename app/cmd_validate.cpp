@@ -6,8 +6,8 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
-#include "load/any_file.hpp"
-#include "load/environment_file.hpp"
+#include "deixis/load/any_file.hpp"
+#include "deixis/load/environment_file.hpp"
 
 namespace deixis::app {
 

@@ -6,9 +6,9 @@
 
 #include "app/commands.hpp"
 #include "app/usage_error.hpp"
-#include "common/error.hpp"
-#include "common/diagnostic.hpp"
-#include "common/version.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/diagnostic.hpp"
+#include "deixis/common/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"deixis: catalog deictic navigation primitives across environments"};

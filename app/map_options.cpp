@@ -7,9 +7,9 @@
 
 #include "app/usage_error.hpp"
 #include "app/output.hpp"
-#include "common/diagnostic.hpp"
-#include "load/environment_file.hpp"
-#include "load/environment_writer.hpp"
+#include "deixis/common/diagnostic.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/environment_writer.hpp"
 
 namespace deixis::app {
 

@@ -8,8 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "mapimport/landmarks.hpp"
-#include "world/environment.hpp"
+#include "deixis/mapimport/landmarks.hpp"
+#include "deixis/world/environment.hpp"
 
 namespace deixis::app {
 

@@ -1,6 +1,6 @@
 #include "app/planner_options.hpp"
 
-#include "experiment/tasks.hpp"
+#include "deixis/experiment/tasks.hpp"
 
 namespace deixis::app {
 

@@ -6,8 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "plan/planner.hpp"
-#include "world/environment.hpp"
+#include "deixis/plan/planner.hpp"
+#include "deixis/world/environment.hpp"
 
 namespace deixis::app {
 

@@ -10,8 +10,8 @@
 #include <numbers>
 #include <vector>
 
-#include "geometry/free_space.hpp"
-#include "geometry/polygon.hpp"
+#include "deixis/geometry/free_space.hpp"
+#include "deixis/geometry/polygon.hpp"
 
 namespace {
 

@@ -6,12 +6,12 @@
 
 #include <fmt/format.h>
 
-#include "common/rng.hpp"
-#include "geometry/free_space.hpp"
-#include "load/environment_file.hpp"
-#include "plan/planner.hpp"
-#include "primitives/catalog.hpp"
-#include "robot/profile.hpp"
+#include "deixis/common/rng.hpp"
+#include "deixis/geometry/free_space.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/plan/planner.hpp"
+#include "deixis/primitives/catalog.hpp"
+#include "deixis/robot/profile.hpp"
 
 namespace {
 

@@ -15,14 +15,14 @@
 #include <string>
 #include <vector>
 
-#include "common/rng.hpp"
-#include "load/environment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "perf/bench.hpp"
-#include "sensors/camera.hpp"
-#include "sensors/sonar.hpp"
-#include "sim/episode.hpp"
+#include "deixis/common/rng.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "deixis/perf/bench.hpp"
+#include "deixis/sensors/camera.hpp"
+#include "deixis/sensors/sonar.hpp"
+#include "deixis/sim/episode.hpp"
 
 namespace {
 

@@ -19,9 +19,9 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Simple_cartesian.h>
 
-#include "common/rng.hpp"
-#include "perf/bench.hpp"
-#include "world/world.hpp"
+#include "deixis/common/rng.hpp"
+#include "deixis/perf/bench.hpp"
+#include "deixis/world/world.hpp"
 
 namespace {
 

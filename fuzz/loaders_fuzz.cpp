@@ -22,12 +22,12 @@
 #include <string>
 #include <typeinfo>
 
-#include "load/any_file.hpp"
-#include "load/environment_file.hpp"
-#include "load/experiment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "world/world.hpp"
+#include "deixis/load/any_file.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "deixis/world/world.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "advise/advise.hpp"
+#include "deixis/advise/advise.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -13,19 +13,19 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include "common/angles.hpp"
-#include "common/csv.hpp"
-#include "common/diagnostic.hpp"
-#include "common/error.hpp"
-#include "experiment/tasks.hpp"
-#include "format/commands_json.hpp"
-#include "load/environment_file.hpp"
-#include "load/environment_writer.hpp"
-#include "plan/planner.hpp"
-#include "render/svg_map.hpp"
-#include "run/executor.hpp"
-#include "sim/command.hpp"
-#include "world/world.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/csv.hpp"
+#include "deixis/common/diagnostic.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/format/commands_json.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/environment_writer.hpp"
+#include "deixis/plan/planner.hpp"
+#include "deixis/render/svg_map.hpp"
+#include "deixis/run/executor.hpp"
+#include "deixis/sim/command.hpp"
+#include "deixis/world/world.hpp"
 
 namespace deixis::advise {
 

@@ -1,4 +1,4 @@
-#include "common/csv.hpp"
+#include "deixis/common/csv.hpp"
 
 #include <cmath>
 

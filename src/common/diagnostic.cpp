@@ -1,4 +1,4 @@
-#include "common/diagnostic.hpp"
+#include "deixis/common/diagnostic.hpp"
 
 #include <fmt/format.h>
 

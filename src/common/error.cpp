@@ -1,4 +1,4 @@
-#include "common/error.hpp"
+#include "deixis/common/error.hpp"
 
 namespace deixis {
 

@@ -1,4 +1,4 @@
-#include "common/files.hpp"
+#include "deixis/common/files.hpp"
 
 #include <filesystem>
 

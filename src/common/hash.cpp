@@ -1,4 +1,4 @@
-#include "common/hash.hpp"
+#include "deixis/common/hash.hpp"
 
 #include <xxhash.h>
 
@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "common/files.hpp"
+#include "deixis/common/files.hpp"
 
 namespace deixis {
 

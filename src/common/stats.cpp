@@ -1,4 +1,4 @@
-#include "common/stats.hpp"
+#include "deixis/common/stats.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "common/utc.hpp"
+#include "deixis/common/utc.hpp"
 
 #include <ctime>
 

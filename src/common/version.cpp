@@ -1,4 +1,4 @@
-#include "common/version.hpp"
+#include "deixis/common/version.hpp"
 
 #include <unistd.h>
 

@@ -1,9 +1,9 @@
-#include "control/mediator.hpp"
+#include "deixis/control/mediator.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/angles.hpp"
+#include "deixis/common/angles.hpp"
 
 namespace deixis::control {
 

@@ -1,9 +1,9 @@
-#include "control/tracker.hpp"
+#include "deixis/control/tracker.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/angles.hpp"
+#include "deixis/common/angles.hpp"
 
 namespace deixis::control {
 

@@ -1,4 +1,4 @@
-#include "experiment/overrides.hpp"
+#include "deixis/experiment/overrides.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "common/error.hpp"
+#include "deixis/common/error.hpp"
 
 namespace deixis::experiment {
 

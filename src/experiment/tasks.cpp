@@ -1,4 +1,4 @@
-#include "experiment/tasks.hpp"
+#include "deixis/experiment/tasks.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -8,9 +8,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/error.hpp"
-#include "common/hash.hpp"
-#include "experiment/overrides.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/experiment/overrides.hpp"
 
 namespace deixis::experiment {
 

@@ -1,4 +1,4 @@
-#include "format/commands_json.hpp"
+#include "deixis/format/commands_json.hpp"
 
 namespace deixis::format {
 

@@ -4,9 +4,9 @@
 
 #include <fmt/format.h>
 
-#include "common/error.hpp"
-#include "common/hash.hpp"
-#include "generate/generate.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/generate/generate.hpp"
 
 namespace deixis::generate {
 

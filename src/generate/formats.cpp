@@ -5,12 +5,12 @@
 
 #include <fmt/format.h>
 
-#include "common/error.hpp"
-#include "generate/generate.hpp"
-#include "geometry/polygon.hpp"
-#include "mapimport/import.hpp"
-#include "mapimport/landmarks.hpp"
-#include "world/world.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/generate/generate.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/mapimport/import.hpp"
+#include "deixis/mapimport/landmarks.hpp"
+#include "deixis/world/world.hpp"
 
 namespace deixis::generate {
 

@@ -9,14 +9,14 @@
 
 #include <fmt/format.h>
 
-#include "common/angles.hpp"
-#include "common/error.hpp"
-#include "common/hash.hpp"
-#include "common/rng.hpp"
-#include "generate/generate.hpp"
-#include "mapimport/import.hpp"
-#include "mapimport/landmarks.hpp"
-#include "world/world.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/common/rng.hpp"
+#include "deixis/generate/generate.hpp"
+#include "deixis/mapimport/import.hpp"
+#include "deixis/mapimport/landmarks.hpp"
+#include "deixis/world/world.hpp"
 
 namespace deixis::generate {
 

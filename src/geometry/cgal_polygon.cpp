@@ -5,8 +5,8 @@
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
 
-#include "geometry/cgal_kernel.hpp"
-#include "geometry/polygon.hpp"
+#include "cgal_kernel.hpp"
+#include "deixis/geometry/polygon.hpp"
 
 namespace deixis::geo {
 namespace {

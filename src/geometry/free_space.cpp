@@ -10,7 +10,7 @@
 // normals), and (b) arcs between consecutive tangent points on one circle.
 // An offset edge is itself the bitangent of its two end circles. Plain doubles
 // throughout: no CGAL needed (docs/reference-path.md says why).
-#include "geometry/free_space.hpp"
+#include "deixis/geometry/free_space.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,10 +20,10 @@
 #include <string>
 #include <utility>
 
-#include "common/error.hpp"
-#include "geometry/polygon.hpp"
-#include "geometry/primitives.hpp"
-#include "geometry/wall_index.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/geometry/primitives.hpp"
+#include "deixis/geometry/wall_index.hpp"
 
 namespace deixis::geo {
 namespace {

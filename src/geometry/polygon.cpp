@@ -1,10 +1,10 @@
-#include "geometry/polygon.hpp"
+#include "deixis/geometry/polygon.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "geometry/primitives.hpp"
+#include "deixis/geometry/primitives.hpp"
 
 namespace deixis::geo {
 

@@ -1,4 +1,4 @@
-#include "geometry/primitives.hpp"
+#include "deixis/geometry/primitives.hpp"
 
 namespace deixis::geo {
 namespace {

@@ -1,9 +1,9 @@
-#include "geometry/wall_index.hpp"
+#include "deixis/geometry/wall_index.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/polygon.hpp"
+#include "deixis/geometry/polygon.hpp"
 
 namespace deixis::geo {
 

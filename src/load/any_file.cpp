@@ -1,4 +1,4 @@
-#include "load/any_file.hpp"
+#include "deixis/load/any_file.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -6,11 +6,11 @@
 
 #include <fmt/format.h>
 
-#include "common/files.hpp"
-#include "load/environment_file.hpp"
-#include "load/experiment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
+#include "deixis/common/files.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
 
 namespace deixis::load {
 

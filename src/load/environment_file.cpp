@@ -1,4 +1,4 @@
-#include "load/environment_file.hpp"
+#include "deixis/load/environment_file.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "common/angles.hpp"
-#include "common/hash.hpp"
-#include "load/yaml_reader.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/hash.hpp"
+#include "yaml_reader.hpp"
 
 namespace deixis::load {
 

@@ -1,11 +1,11 @@
-#include "load/environment_writer.hpp"
+#include "deixis/load/environment_writer.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/angles.hpp"
+#include "deixis/common/angles.hpp"
 
 namespace deixis::load {
 namespace {

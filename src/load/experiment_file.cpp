@@ -1,4 +1,4 @@
-#include "load/experiment_file.hpp"
+#include "deixis/load/experiment_file.hpp"
 
 #include <glob.h>
 
@@ -11,17 +11,17 @@
 
 #include <fmt/format.h>
 
-#include "common/angles.hpp"
-#include "common/error.hpp"
-#include "common/hash.hpp"
-#include "experiment/overrides.hpp"
-#include "experiment/tasks.hpp"
-#include "generate/generate.hpp"
-#include "load/environment_file.hpp"
-#include "load/environment_writer.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "load/yaml_reader.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/experiment/overrides.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/generate/generate.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/environment_writer.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "yaml_reader.hpp"
 
 namespace deixis::load {
 

@@ -1,10 +1,10 @@
-#include "load/primitives_file.hpp"
+#include "deixis/load/primitives_file.hpp"
 
 #include <algorithm>
 
 #include <fmt/format.h>
 
-#include "load/yaml_reader.hpp"
+#include "yaml_reader.hpp"
 
 namespace deixis::load {
 

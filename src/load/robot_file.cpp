@@ -1,12 +1,12 @@
-#include "load/robot_file.hpp"
+#include "deixis/load/robot_file.hpp"
 
 #include <algorithm>
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "common/error.hpp"
-#include "load/yaml_reader.hpp"
+#include "deixis/common/error.hpp"
+#include "yaml_reader.hpp"
 
 namespace deixis::load {
 

@@ -1,10 +1,10 @@
-#include "load/ros_map_file.hpp"
+#include "deixis/load/ros_map_file.hpp"
 
 #include <filesystem>
 
 #include <fmt/format.h>
 
-#include "load/yaml_reader.hpp"
+#include "yaml_reader.hpp"
 
 namespace deixis::load {
 

@@ -1,4 +1,4 @@
-#include "load/yaml_reader.hpp"
+#include "yaml_reader.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -12,7 +12,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/eventhandler.h>
 
-#include "common/files.hpp"
+#include "deixis/common/files.hpp"
 
 namespace deixis::load::detail {
 

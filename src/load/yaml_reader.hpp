@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "common/diagnostic.hpp"
-#include "geometry/types.hpp"
+#include "deixis/common/diagnostic.hpp"
+#include "deixis/geometry/types.hpp"
 
 namespace deixis::load::detail {
 

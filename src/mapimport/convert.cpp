@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "mapimport/import.hpp"
-#include "mapimport/text.hpp"
+#include "deixis/mapimport/import.hpp"
+#include "text.hpp"
 
 namespace deixis::mapimport {
 

@@ -1,4 +1,4 @@
-#include "mapimport/grid.hpp"
+#include "deixis/mapimport/grid.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,10 +4,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "geometry/polygon.hpp"
-#include "mapimport/import.hpp"
-#include "mapimport/text.hpp"
-#include "world/world.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/mapimport/import.hpp"
+#include "text.hpp"
+#include "deixis/world/world.hpp"
 
 namespace deixis::mapimport {
 namespace {

@@ -1,4 +1,4 @@
-#include "mapimport/landmarks.hpp"
+#include "deixis/mapimport/landmarks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "common/rng.hpp"
-#include "geometry/polygon.hpp"
-#include "world/world.hpp"
+#include "deixis/common/rng.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/world/world.hpp"
 
 namespace deixis::mapimport {
 namespace {

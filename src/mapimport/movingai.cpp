@@ -6,9 +6,9 @@
 
 #include <fmt/format.h>
 
-#include "common/error.hpp"
-#include "mapimport/import.hpp"
-#include "mapimport/text.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/mapimport/import.hpp"
+#include "text.hpp"
 
 namespace deixis::mapimport {
 

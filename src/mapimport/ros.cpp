@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "mapimport/import.hpp"
-#include "mapimport/text.hpp"
+#include "deixis/mapimport/import.hpp"
+#include "text.hpp"
 
 namespace deixis::mapimport {
 namespace {

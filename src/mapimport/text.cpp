@@ -1,4 +1,4 @@
-#include "mapimport/text.hpp"
+#include "text.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "common/diagnostic.hpp"
+#include "deixis/common/diagnostic.hpp"
 
 namespace deixis::mapimport {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "mapimport/import.hpp"
+#include "deixis/mapimport/import.hpp"
 
 namespace deixis::mapimport {
 

@@ -1,4 +1,4 @@
-#include "paper/reproduce.hpp"
+#include "deixis/paper/reproduce.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,13 +7,13 @@
 
 #include <fmt/format.h>
 
-#include "common/angles.hpp"
-#include "common/diagnostic.hpp"
-#include "experiment/overrides.hpp"
-#include "load/environment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "render/svg_map.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/diagnostic.hpp"
+#include "deixis/experiment/overrides.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "deixis/render/svg_map.hpp"
 
 namespace deixis::paper {
 

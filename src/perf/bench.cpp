@@ -1,4 +1,4 @@
-#include "perf/bench.hpp"
+#include "deixis/perf/bench.hpp"
 
 #include <sys/resource.h>
 
@@ -14,19 +14,19 @@
 
 #include <fmt/format.h>
 
-#include "common/rng.hpp"
-#include "geometry/polygon.hpp"
-#include "common/version.hpp"
-#include "experiment/tasks.hpp"
-#include "load/environment_file.hpp"
-#include "load/experiment_file.hpp"
-#include "run/executor.hpp"
-#include "run/runner.hpp"
-#include "load/robot_file.hpp"
-#include "load/primitives_file.hpp"
-#include "sensors/camera.hpp"
-#include "sensors/sonar.hpp"
-#include "sim/episode.hpp"
+#include "deixis/common/rng.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/common/version.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/run/executor.hpp"
+#include "deixis/run/runner.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/sensors/camera.hpp"
+#include "deixis/sensors/sonar.hpp"
+#include "deixis/sim/episode.hpp"
 
 namespace deixis::perf {
 

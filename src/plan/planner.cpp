@@ -1,4 +1,4 @@
-#include "plan/planner.hpp"
+#include "deixis/plan/planner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +10,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "common/angles.hpp"
-#include "common/hash.hpp"
-#include "common/stats.hpp"
-#include "sensors/camera.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/common/stats.hpp"
+#include "deixis/sensors/camera.hpp"
 
 namespace deixis::plan {
 

@@ -1,5 +1,5 @@
 // approach(L): pursue the landmark until within the stop distance (the paper's primitive).
-#include "primitives/builtin.hpp"
+#include "builtin.hpp"
 
 namespace deixis::primitives {
 

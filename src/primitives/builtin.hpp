@@ -1,6 +1,6 @@
 #pragma once
 // The built-in primitives (one .cpp each).
-#include "primitives/primitive.hpp"
+#include "deixis/primitives/primitive.hpp"
 
 namespace deixis::primitives {
 

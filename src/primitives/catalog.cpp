@@ -1,4 +1,4 @@
-#include "primitives/catalog.hpp"
+#include "deixis/primitives/catalog.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "common/angles.hpp"
-#include "common/error.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/error.hpp"
 
 namespace deixis::primitives {
 

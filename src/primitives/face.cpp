@@ -2,7 +2,7 @@
 // paper's future work).
 #include <cmath>
 
-#include "primitives/builtin.hpp"
+#include "builtin.hpp"
 
 namespace deixis::primitives {
 

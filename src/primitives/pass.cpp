@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/angles.hpp"
-#include "primitives/builtin.hpp"
+#include "deixis/common/angles.hpp"
+#include "builtin.hpp"
 
 namespace deixis::primitives {
 

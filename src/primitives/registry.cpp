@@ -1,4 +1,4 @@
-#include "primitives/builtin.hpp"
+#include "builtin.hpp"
 
 namespace deixis::primitives {
 

@@ -1,11 +1,11 @@
-#include "render/svg_map.hpp"
+#include "deixis/render/svg_map.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
 
-#include "geometry/polygon.hpp"
+#include "deixis/geometry/polygon.hpp"
 
 namespace deixis::render {
 

@@ -1,4 +1,4 @@
-#include "report/compare.hpp"
+#include "deixis/report/compare.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,11 +12,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/files.hpp"
-#include "common/version.hpp"
-#include "report/csv_report.hpp"
-#include "report/html_escape.hpp"
-#include "store/result_store.hpp"
+#include "deixis/common/files.hpp"
+#include "deixis/common/version.hpp"
+#include "deixis/report/csv_report.hpp"
+#include "html_escape.hpp"
+#include "deixis/store/result_store.hpp"
 
 namespace deixis::report {
 

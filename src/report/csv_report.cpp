@@ -1,4 +1,4 @@
-#include "report/csv_report.hpp"
+#include "deixis/report/csv_report.hpp"
 
 #include <cmath>
 #include <map>
@@ -8,8 +8,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/csv.hpp"
-#include "format/commands_json.hpp"
+#include "deixis/common/csv.hpp"
+#include "deixis/format/commands_json.hpp"
 
 namespace deixis::report {
 

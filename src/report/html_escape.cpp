@@ -1,6 +1,6 @@
-#include "report/html_escape.hpp"
+#include "html_escape.hpp"
 
-#include "render/svg_map.hpp"
+#include "deixis/render/svg_map.hpp"
 
 namespace deixis::report {
 

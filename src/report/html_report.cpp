@@ -1,4 +1,4 @@
-#include "report/html_report.hpp"
+#include "deixis/report/html_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,15 +13,15 @@
 
 #include <fmt/format.h>
 
-#include "common/version.hpp"
-#include "format/commands_json.hpp"
-#include "geometry/polygon.hpp"
-#include "load/environment_file.hpp"
-#include "render/svg_map.hpp"
-#include "report/assets.hpp"
-#include "report/csv_report.hpp"
-#include "report/html_escape.hpp"
-#include "report/stats.hpp"
+#include "deixis/common/version.hpp"
+#include "deixis/format/commands_json.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/render/svg_map.hpp"
+#include "assets.hpp"
+#include "deixis/report/csv_report.hpp"
+#include "html_escape.hpp"
+#include "deixis/report/stats.hpp"
 
 namespace deixis::report {
 

@@ -1,10 +1,10 @@
-#include "report/stats.hpp"
+#include "deixis/report/stats.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "common/rng.hpp"
+#include "deixis/common/rng.hpp"
 
 namespace deixis::report {
 

@@ -1,4 +1,4 @@
-#include "robot/joint.hpp"
+#include "deixis/robot/joint.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "robot/profile.hpp"
+#include "deixis/robot/profile.hpp"
 
 #include <cmath>
 #include <functional>
@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "common/angles.hpp"
-#include "common/error.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/error.hpp"
 
 namespace deixis::robot {
 

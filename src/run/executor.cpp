@@ -1,4 +1,4 @@
-#include "run/executor.hpp"
+#include "deixis/run/executor.hpp"
 
 #include <sys/resource.h>
 
@@ -12,13 +12,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/angles.hpp"
-#include "format/commands_json.hpp"
-#include "geometry/free_space.hpp"
-#include "geometry/spl.hpp"
-#include "plan/planner.hpp"
-#include "sim/episode.hpp"
-#include "world/world.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/format/commands_json.hpp"
+#include "deixis/geometry/free_space.hpp"
+#include "deixis/geometry/spl.hpp"
+#include "deixis/plan/planner.hpp"
+#include "deixis/sim/episode.hpp"
+#include "deixis/world/world.hpp"
 
 namespace deixis::run {
 

@@ -1,4 +1,4 @@
-#include "run/runner.hpp"
+#include "deixis/run/runner.hpp"
 
 #include <unistd.h>
 
@@ -23,8 +23,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
-#include "common/error.hpp"
-#include "common/utc.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/utc.hpp"
 
 namespace deixis::run {
 

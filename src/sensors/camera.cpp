@@ -1,8 +1,8 @@
-#include "sensors/camera.hpp"
+#include "deixis/sensors/camera.hpp"
 
 #include <cmath>
 
-#include "common/angles.hpp"
+#include "deixis/common/angles.hpp"
 
 namespace deixis::sensors {
 

@@ -1,11 +1,11 @@
-#include "sensors/sonar.hpp"
+#include "deixis/sensors/sonar.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "common/angles.hpp"
+#include "deixis/common/angles.hpp"
 
 namespace deixis::sensors {
 

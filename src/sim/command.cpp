@@ -1,4 +1,4 @@
-#include "sim/command.hpp"
+#include "deixis/sim/command.hpp"
 
 #include <fmt/format.h>
 

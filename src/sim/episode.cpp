@@ -1,4 +1,4 @@
-#include "sim/episode.hpp"
+#include "deixis/sim/episode.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 
 #include <fmt/format.h>
 
-#include "common/angles.hpp"
-#include "control/mediator.hpp"
-#include "control/tracker.hpp"
-#include "sensors/camera.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/control/mediator.hpp"
+#include "deixis/control/tracker.hpp"
+#include "deixis/sensors/camera.hpp"
 
 namespace deixis::sim {
 

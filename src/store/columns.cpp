@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "store/store_impl.hpp"
+#include "store_impl.hpp"
 
 namespace deixis::store::detail {
 

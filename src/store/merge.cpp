@@ -1,4 +1,4 @@
-#include "store/merge.hpp"
+#include "deixis/store/merge.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,10 @@
 
 #include <fmt/format.h>
 
-#include "common/csv.hpp"
-#include "common/error.hpp"
-#include "common/utc.hpp"
-#include "store/store_impl.hpp"
+#include "deixis/common/csv.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/utc.hpp"
+#include "store_impl.hpp"
 
 namespace deixis::store {
 

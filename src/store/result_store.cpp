@@ -1,4 +1,4 @@
-#include "store/result_store.hpp"
+#include "deixis/store/result_store.hpp"
 
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -19,12 +19,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/error.hpp"
-#include "common/files.hpp"
-#include "common/hash.hpp"
-#include "common/utc.hpp"
-#include "common/version.hpp"
-#include "store/store_impl.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/files.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/common/utc.hpp"
+#include "deixis/common/version.hpp"
+#include "store_impl.hpp"
 
 namespace deixis::store {
 

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <unordered_map>
 
-#include "store/result_store.hpp"
+#include "deixis/store/result_store.hpp"
 
 namespace deixis::store {
 namespace detail {

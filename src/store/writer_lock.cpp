@@ -1,4 +1,4 @@
-#include "store/writer_lock.hpp"
+#include "deixis/store/writer_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -11,9 +11,9 @@
 
 #include <fmt/format.h>
 
-#include "common/version.hpp"
-#include "store/result_store.hpp"
-#include "common/utc.hpp"
+#include "deixis/common/version.hpp"
+#include "deixis/store/result_store.hpp"
+#include "deixis/common/utc.hpp"
 
 namespace deixis::store {
 

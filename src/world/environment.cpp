@@ -1,9 +1,9 @@
-#include "world/environment.hpp"
+#include "deixis/world/environment.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/angles.hpp"
+#include "deixis/common/angles.hpp"
 
 namespace deixis::world {
 

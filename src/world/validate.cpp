@@ -1,4 +1,4 @@
-#include "world/validate.hpp"
+#include "deixis/world/validate.hpp"
 
 #include <cmath>
 #include <set>
@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "geometry/polygon.hpp"
-#include "world/world.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/world/world.hpp"
 
 namespace deixis::world {
 namespace {

@@ -1,9 +1,9 @@
-#include "world/world.hpp"
+#include "deixis/world/world.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "geometry/polygon.hpp"
+#include "deixis/geometry/polygon.hpp"
 
 namespace deixis::world {
 

@@ -5,12 +5,12 @@
 
 #include <filesystem>
 
-#include "advise/advise.hpp"
-#include "common/error.hpp"
-#include "experiment/tasks.hpp"
-#include "load/environment_file.hpp"
-#include "load/experiment_file.hpp"
-#include "run/executor.hpp"
+#include "deixis/advise/advise.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/run/executor.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::advise {

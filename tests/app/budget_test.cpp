@@ -9,7 +9,7 @@
 #include <set>
 #include <string>
 
-#include "store/result_store.hpp"
+#include "deixis/store/result_store.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::test {

@@ -19,7 +19,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "store/result_store.hpp"
+#include "deixis/store/result_store.hpp"
 #include "support/csv_text.hpp"
 #include "support/test_paths.hpp"
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "store/result_store.hpp"
+#include "deixis/store/result_store.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::test {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "store/result_store.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/test_paths.hpp"
 

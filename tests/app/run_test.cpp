@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "store/result_store.hpp"
+#include "deixis/store/result_store.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {

@@ -27,9 +27,9 @@
 #include <thread>
 #include <vector>
 
-#include "experiment/tasks.hpp"
-#include "load/experiment_file.hpp"
-#include "store/result_store.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/store/result_store.hpp"
 #include "support/test_paths.hpp"
 
 extern char** environ;

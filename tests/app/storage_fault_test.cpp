@@ -34,7 +34,7 @@
 #include <thread>
 #include <vector>
 
-#include "store/result_store.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/test_paths.hpp"
 

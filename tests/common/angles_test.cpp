@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "common/angles.hpp"
-#include "common/rng.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/rng.hpp"
 
 namespace deixis {
 namespace {

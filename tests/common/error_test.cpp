@@ -1,7 +1,7 @@
 // Library errors carry a kind; the CLI maps kinds to exit codes (app/main.cpp).
 #include <gtest/gtest.h>
 
-#include "common/error.hpp"
+#include "deixis/common/error.hpp"
 
 namespace deixis {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "common/angles.hpp"
-#include "control/mediator.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/control/mediator.hpp"
 
 namespace deixis::control {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "common/angles.hpp"
-#include "control/tracker.hpp"
-#include "robot/joint.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/control/tracker.hpp"
+#include "deixis/robot/joint.hpp"
 
 namespace deixis::control {
 namespace {

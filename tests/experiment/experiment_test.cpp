@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/error.hpp"
-#include "common/hash.hpp"
-#include "experiment/tasks.hpp"
-#include "load/experiment_file.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/load/experiment_file.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {

@@ -1,7 +1,7 @@
 // The commands' JSON form: the bytes the store keeps, and reading them back.
 #include <gtest/gtest.h>
 
-#include "format/commands_json.hpp"
+#include "deixis/format/commands_json.hpp"
 
 namespace deixis::format {
 namespace {

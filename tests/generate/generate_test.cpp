@@ -6,12 +6,12 @@
 #include <set>
 #include <string>
 
-#include "common/error.hpp"
-#include "generate/generate.hpp"
-#include "geometry/polygon.hpp"
-#include "load/environment_file.hpp"
-#include "load/environment_writer.hpp"
-#include "mapimport/import.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/generate/generate.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/environment_writer.hpp"
+#include "deixis/mapimport/import.hpp"
 
 namespace deixis::generate {
 namespace {

@@ -1,7 +1,7 @@
 // Reference path of a disc: hand-computed lengths, reachability, clearance,
 // and a cross-check against an independent (brute-force, polygonal) method.
-#include "common/error.hpp"
-#include "geometry/free_space.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/geometry/free_space.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <numbers>
 #include <thread>
 
-#include "geometry/polygon.hpp"
-#include "geometry/spl.hpp"
-#include "geometry/wall_index.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/geometry/spl.hpp"
+#include "deixis/geometry/wall_index.hpp"
 
 namespace deixis::geo {
 namespace {

@@ -1,6 +1,6 @@
 // Polygon measures and the exact-predicate validity checks (is_simple,
 // self_intersections, ring_inside) against hand-made shapes.
-#include "geometry/polygon.hpp"
+#include "deixis/geometry/polygon.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Segment predicates and distances against hand-computed cases.
-#include "geometry/primitives.hpp"
+#include "deixis/geometry/primitives.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // WallIndex: hand-computed sight lines and clearances, and agreement with the
 // brute-force naive_* references on many random queries over random fields of
 // walls, for several cell sizes and degenerate inputs.
-#include "geometry/wall_index.hpp"
+#include "deixis/geometry/wall_index.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,7 +13,7 @@
 #include <tuple>
 #include <vector>
 
-#include "geometry/polygon.hpp"
+#include "deixis/geometry/polygon.hpp"
 
 namespace deixis::geo {
 namespace {

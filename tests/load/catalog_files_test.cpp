@@ -3,7 +3,7 @@
 
 #include <filesystem>
 
-#include "load/any_file.hpp"
+#include "deixis/load/any_file.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {

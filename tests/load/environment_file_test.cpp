@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "load/environment_file.hpp"
-#include "load/yaml_reader.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "yaml_reader.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::load {

@@ -5,11 +5,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/hash.hpp"
-#include "experiment/tasks.hpp"
-#include "generate/generate.hpp"
-#include "load/environment_writer.hpp"
-#include "load/experiment_file.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/generate/generate.hpp"
+#include "deixis/load/environment_writer.hpp"
+#include "deixis/load/experiment_file.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::load {

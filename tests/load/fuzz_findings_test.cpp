@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "load/any_file.hpp"
-#include "load/environment_file.hpp"
-#include "load/experiment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
+#include "deixis/load/any_file.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::load {

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "common/rng.hpp"
-#include "geometry/polygon.hpp"
-#include "mapimport/grid.hpp"
-#include "world/validate.hpp"
-#include "world/environment.hpp"
+#include "deixis/common/rng.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/mapimport/grid.hpp"
+#include "deixis/world/validate.hpp"
+#include "deixis/world/environment.hpp"
 
 namespace deixis::mapimport {
 namespace {

@@ -6,14 +6,14 @@
 #include <string>
 #include <vector>
 
-#include "common/diagnostic.hpp"
-#include "geometry/free_space.hpp"
-#include "geometry/polygon.hpp"
-#include "load/environment_file.hpp"
-#include "load/environment_writer.hpp"
-#include "load/ros_map_file.hpp"
-#include "mapimport/import.hpp"
-#include "mapimport/landmarks.hpp"
+#include "deixis/common/diagnostic.hpp"
+#include "deixis/geometry/free_space.hpp"
+#include "deixis/geometry/polygon.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/environment_writer.hpp"
+#include "deixis/load/ros_map_file.hpp"
+#include "deixis/mapimport/import.hpp"
+#include "deixis/mapimport/landmarks.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::mapimport {

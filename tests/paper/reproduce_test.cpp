@@ -12,8 +12,8 @@
 
 #include <fmt/format.h>
 
-#include "load/robot_file.hpp"
-#include "paper/reproduce.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "deixis/paper/reproduce.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::paper {

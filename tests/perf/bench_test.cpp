@@ -2,16 +2,16 @@
 // wall density at every size, and a run measures every figure the issue names
 // (tests/app/bench_app_test.cpp drives the command).
 // No assertion here depends on how fast the machine is.
-#include "perf/bench.hpp"
+#include "deixis/perf/bench.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "geometry/polygon.hpp"
+#include "deixis/geometry/polygon.hpp"
 #include "support/test_paths.hpp"
-#include "world/world.hpp"
+#include "deixis/world/world.hpp"
 
 namespace deixis::perf {
 namespace {

@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-#include "plan/planner.hpp"
+#include "deixis/plan/planner.hpp"
 
 namespace deixis::plan {
 namespace {

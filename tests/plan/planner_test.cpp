@@ -4,13 +4,13 @@
 #include <cmath>
 #include <functional>
 
-#include "geometry/free_space.hpp"
-#include "load/environment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "plan/planner.hpp"
-#include "primitives/catalog.hpp"
-#include "robot/profile.hpp"
+#include "deixis/geometry/free_space.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "deixis/plan/planner.hpp"
+#include "deixis/primitives/catalog.hpp"
+#include "deixis/robot/profile.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {

@@ -2,11 +2,11 @@
 // section 5, Figures 8 and 9), found by the planner with approaches only.
 #include <gtest/gtest.h>
 
-#include "geometry/free_space.hpp"
-#include "load/environment_file.hpp"
-#include "plan/planner.hpp"
-#include "primitives/catalog.hpp"
-#include "robot/profile.hpp"
+#include "deixis/geometry/free_space.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/plan/planner.hpp"
+#include "deixis/primitives/catalog.hpp"
+#include "deixis/robot/profile.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {

@@ -1,15 +1,15 @@
 // compare on hand-built result sets: matching by scenario identity, the
 // McNemar rule and --tolerance, warnings on mismatched sets, and reading an
 // episodes.csv (RFC 4180 quoting) exactly as the database it came from.
-#include "report/compare.hpp"
+#include "deixis/report/compare.hpp"
 
 #include <fstream>
 
 #include <gtest/gtest.h>
 
-#include "report/csv_report.hpp"
-#include "report/html_report.hpp"
-#include "store/result_store.hpp"
+#include "deixis/report/csv_report.hpp"
+#include "deixis/report/html_report.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/test_paths.hpp"
 

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "common/csv.hpp"
-#include "report/csv_report.hpp"
-#include "store/result_store.hpp"
+#include "deixis/common/csv.hpp"
+#include "deixis/report/csv_report.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/csv_text.hpp"
 #include "support/test_paths.hpp"

@@ -1,5 +1,5 @@
 // Escaping for HTML text, attributes and inline JSON.
-#include "report/html_escape.hpp"
+#include "html_escape.hpp"
 
 #include <gtest/gtest.h>
 

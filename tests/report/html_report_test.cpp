@@ -1,7 +1,7 @@
 // The HTML page of a hand-built result set: self-contained, every YAML name
 // escaped (an environment whose label is <script>...</script>), the data block
 // valid JSON that no label can close, maps and traces drawn from the store.
-#include "report/html_report.hpp"
+#include "deixis/report/html_report.hpp"
 
 #include <algorithm>
 #include <string>
@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "common/hash.hpp"
-#include "store/result_store.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/test_paths.hpp"
 

@@ -1,5 +1,5 @@
 // Wilson intervals and the exact McNemar test against hand-computed values.
-#include "report/stats.hpp"
+#include "deixis/report/stats.hpp"
 
 #include <cmath>
 

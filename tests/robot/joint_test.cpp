@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include "common/error.hpp"
-#include "common/angles.hpp"
-#include "robot/joint.hpp"
-#include "robot/profile.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/robot/joint.hpp"
+#include "deixis/robot/profile.hpp"
 
 namespace deixis::robot {
 namespace {

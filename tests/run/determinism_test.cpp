@@ -7,12 +7,12 @@
 
 #include <string>
 
-#include "common/hash.hpp"
-#include "experiment/tasks.hpp"
-#include "load/experiment_file.hpp"
-#include "run/executor.hpp"
-#include "run/runner.hpp"
-#include "store/result_store.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/run/executor.hpp"
+#include "deixis/run/runner.hpp"
+#include "deixis/store/result_store.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {

@@ -16,14 +16,14 @@
 #include <thread>
 #include <vector>
 
-#include "common/error.hpp"
-#include "experiment/tasks.hpp"
-#include "load/environment_file.hpp"
-#include "load/experiment_file.hpp"
-#include "run/executor.hpp"
-#include "run/runner.hpp"
-#include "store/merge.hpp"
-#include "store/result_store.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/experiment/tasks.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/experiment_file.hpp"
+#include "deixis/run/executor.hpp"
+#include "deixis/run/runner.hpp"
+#include "deixis/store/merge.hpp"
+#include "deixis/store/result_store.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis {

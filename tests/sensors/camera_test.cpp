@@ -4,11 +4,11 @@
 
 #include <cmath>
 
-#include "common/angles.hpp"
-#include "common/rng.hpp"
-#include "sensors/camera.hpp"
-#include "sensors/sonar.hpp"
-#include "world/world.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/rng.hpp"
+#include "deixis/sensors/camera.hpp"
+#include "deixis/sensors/sonar.hpp"
+#include "deixis/world/world.hpp"
 
 namespace deixis::sensors {
 namespace {

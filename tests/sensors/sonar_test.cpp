@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "common/angles.hpp"
-#include "common/rng.hpp"
-#include "sensors/sonar.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/rng.hpp"
+#include "deixis/sensors/sonar.hpp"
 
 namespace deixis::sensors {
 namespace {

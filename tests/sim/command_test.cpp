@@ -1,7 +1,7 @@
 // The commands' text form: one grammar for the CLI list and the CSV cell.
 #include <gtest/gtest.h>
 
-#include "sim/command.hpp"
+#include "deixis/sim/command.hpp"
 
 namespace deixis::sim {
 namespace {

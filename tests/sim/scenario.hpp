@@ -11,13 +11,13 @@
 #include <utility>
 #include <vector>
 
-#include "common/angles.hpp"
-#include "common/series.hpp"
-#include "experiment/overrides.hpp"
-#include "load/environment_file.hpp"
-#include "load/primitives_file.hpp"
-#include "load/robot_file.hpp"
-#include "sim/episode.hpp"
+#include "deixis/common/angles.hpp"
+#include "deixis/common/series.hpp"
+#include "deixis/experiment/overrides.hpp"
+#include "deixis/load/environment_file.hpp"
+#include "deixis/load/primitives_file.hpp"
+#include "deixis/load/robot_file.hpp"
+#include "deixis/sim/episode.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::simtest {

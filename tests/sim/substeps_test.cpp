@@ -7,9 +7,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "common/error.hpp"
-#include "robot/profile.hpp"
-#include "sensors/sonar.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/robot/profile.hpp"
+#include "deixis/sensors/sonar.hpp"
 #include "sim/scenario.hpp"
 
 namespace deixis::simtest {

@@ -9,10 +9,10 @@
 
 #include <gtest/gtest.h>
 
-#include "store/merge.hpp"
-#include "store/result_store.hpp"
+#include "deixis/store/merge.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
-#include "store/store_impl.hpp"
+#include "store_impl.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::store {

@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include "common/error.hpp"
-#include "store/merge.hpp"
-#include "store/result_store.hpp"
+#include "deixis/common/error.hpp"
+#include "deixis/store/merge.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/test_paths.hpp"
 

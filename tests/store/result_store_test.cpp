@@ -13,8 +13,8 @@
 
 #include <gtest/gtest.h>
 
-#include "store/merge.hpp"
-#include "store/result_store.hpp"
+#include "deixis/store/merge.hpp"
+#include "deixis/store/result_store.hpp"
 #include "store/sample_records.hpp"
 #include "support/test_paths.hpp"
 

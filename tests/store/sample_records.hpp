@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "common/hash.hpp"
-#include "store/records.hpp"
-#include "store/result_store.hpp"
+#include "deixis/common/hash.hpp"
+#include "deixis/store/records.hpp"
+#include "deixis/store/result_store.hpp"
 
 namespace deixis::test {
 

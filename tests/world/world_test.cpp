@@ -1,6 +1,6 @@
 // World queries (free space, sight lines, visible side), landmark motion, and
 // validate() on environments built in code.
-#include "world/world.hpp"
+#include "deixis/world/world.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 #include <numbers>
 #include <string>
 
-#include "world/validate.hpp"
+#include "deixis/world/validate.hpp"
 
 namespace deixis::world {
 namespace {
