@@ -240,7 +240,10 @@ int run_experiment(const RunArgs& a) {
     }
   }();
   warn_other_builds(db);
-  for (const auto& env : spec.environments) db.put_environment(env.name, env.file_hash, read_text(env.source_file));
+  for (const auto& env : spec.environments) {
+    const auto* gen = spec.generated_for(env.name);  // a family entry: its text is in the spec, not in a file
+    db.put_environment(env.name, env.file_hash, gen ? gen->yaml : read_text(env.source_file));
+  }
 
   run::RunOptions ro;
   ro.threads = a.threads;

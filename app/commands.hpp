@@ -20,5 +20,7 @@ void add_landmarks(CLI::App& app, int& exit_code);
 void add_trace(CLI::App& app, int& exit_code);
 void add_export(CLI::App& app, int& exit_code);
 void add_info(CLI::App& app, int& exit_code);
+void add_generate(CLI::App& app, int& exit_code);
+void add_advise(CLI::App& app, int& exit_code);
 
 }  // namespace deixis::app

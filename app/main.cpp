@@ -64,6 +64,8 @@ int main(int argc, char** argv) {
   deixis::app::add_trace(app, exit_code);
   deixis::app::add_export(app, exit_code);
   deixis::app::add_info(app, exit_code);
+  deixis::app::add_generate(app, exit_code);
+  deixis::app::add_advise(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
