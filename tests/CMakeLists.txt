@@ -14,7 +14,7 @@ add_dependencies(deixis_test_support deixis)  # suites run the real binary
 add_library(deixis_test_fixtures STATIC support/fixtures.cpp)
 target_link_libraries(deixis_test_fixtures PUBLIC deixis_test_support deixis_world deixis_robot deixis_primitives
   PRIVATE deixis_load)
-set(fixture_suites experiment plan sim)
+set(fixture_suites experiment generate plan sim)
 
 # One test binary per folder; tests/<module>/ mirrors src/<module>/ and links
 # that module alone (plus test support), so a suite that uses another module's

@@ -9,20 +9,13 @@
 #include "deixis/common/error.hpp"
 #include "deixis/generate/generate.hpp"
 #include "deixis/geometry/polygon.hpp"
-#include "deixis/load/environment_file.hpp"
-#include "deixis/load/environment_writer.hpp"
 #include "deixis/mapimport/import.hpp"
+#include "support/fixtures.hpp"
 
 namespace deixis::generate {
 namespace {
 
-std::string text_of(const Generated& g) { return load::environment_yaml(g.env, header_lines(g)); }
-
-std::string problems(const load::EnvironmentCheck& c) {
-  std::string s;
-  for (const auto& d : c.problems) s += d.message + "\n";
-  return s;
-}
+std::string text_of(const Generated& g) { return test::environment_text(g.env, header_lines(g)); }
 
 TEST(Generate, SameIdentityGivesTheSameBytesAndSeedsDiffer) {
   for (const auto& f : families()) {
@@ -36,9 +29,10 @@ TEST(Generate, EveryFamilyValidatesOverSeeds) {
   for (const auto& f : families())
     for (std::uint64_t seed = 0; seed < 6; ++seed) {
       const auto g = generate(f.name, seed);
-      const auto c = load::check_environment_text(text_of(g), g.env.name + ".yaml");
-      ASSERT_TRUE(c.env) << f.name << " seed " << seed << ":\n" << problems(c);
-      EXPECT_EQ(c.env->name, g.env.name);
+      std::string why;
+      const auto c = test::read_environment_text(text_of(g), g.env.name + ".yaml", &why);
+      ASSERT_TRUE(c) << f.name << " seed " << seed << ":\n" << why;
+      EXPECT_EQ(c->name, g.env.name);
       EXPECT_FALSE(g.env.starts.empty()) << f.name;
       EXPECT_FALSE(g.env.goals.empty()) << f.name;
       EXPECT_FALSE(g.env.landmarks.empty()) << f.name;
@@ -59,8 +53,9 @@ TEST(Generate, ExtremeParametersStillValidate) {
   for (const auto& [family, params] : cases)
     for (std::uint64_t seed = 0; seed < 3; ++seed) {
       const auto g = generate(family, seed, params);
-      const auto c = load::check_environment_text(text_of(g), g.env.name + ".yaml");
-      EXPECT_TRUE(c.env) << family << " seed " << seed << ":\n" << problems(c);
+      std::string why;
+      const auto c = test::read_environment_text(text_of(g), g.env.name + ".yaml", &why);
+      EXPECT_TRUE(c) << family << " seed " << seed << ":\n" << why;
     }
 }
 
@@ -124,8 +119,9 @@ TEST(Generate, GridFormatsRoundTripThroughTheImporters) {
   for (const std::string format : {"movingai", "ros"}) {
     const auto im = through_format(g, format, 0.1);
     EXPECT_EQ(im.env.name, g.env.name + "_" + format);
-    const auto c = load::check_environment_text(text_of(im), im.env.name + ".yaml");
-    ASSERT_TRUE(c.env) << format << ":\n" << problems(c);
+    std::string why;
+    const auto c = test::read_environment_text(text_of(im), im.env.name + ".yaml", &why);
+    ASSERT_TRUE(c) << format << ":\n" << why;
     EXPECT_FALSE(im.env.starts.empty());
     EXPECT_FALSE(im.env.landmarks.empty());
     EXPECT_NEAR(std::abs(geo::signed_area(im.env.boundary)), std::abs(geo::signed_area(g.env.boundary)), 1e-6) << format;

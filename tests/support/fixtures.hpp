@@ -2,6 +2,7 @@
 // YAML fixtures (bundled catalog files and tests/data/) as engine values, for
 // the suites of modules below load, which do not link it: the loader runs
 // behind this face, so such a suite still sees only its own module's headers.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,5 +22,12 @@ primitives::Catalog primitive_catalog(const std::string& path = "catalog/primiti
 // applied as an experiment's `params` are (docs/experiments.md).
 using Overrides = std::vector<std::pair<std::string, double>>;
 void apply_overrides(robot::RobotProfile& robot, primitives::Catalog& catalog, const Overrides& overrides);
+
+// `env` as the environment file the writer makes (header: its comment lines).
+std::string environment_text(const world::Environment& env, const std::vector<std::string>& header = {});
+// That text read back as `deixis validate` reads a file named `name`: the
+// environment, or nullopt with every problem, one per line, in *problems.
+std::optional<world::Environment> read_environment_text(const std::string& text, const std::string& name,
+                                                        std::string* problems);
 
 }  // namespace deixis::test
