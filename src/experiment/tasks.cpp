@@ -114,6 +114,8 @@ const char* joint_model_name(robot::JointModel m) {
 const char* sonar_model_name(robot::SonarModel m) { return m == robot::SonarModel::exact ? "exact" : "corners"; }
 }  // namespace
 
+// Long (about 80 lines): one flat list of every field that decides a result,
+// written in one place so that none is left out of the hash.
 std::string config_json(const Spec& spec) {
   using nlohmann::json;
   json j;

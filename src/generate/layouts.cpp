@@ -314,6 +314,9 @@ void home(Random& r, const Params& p, Generated& out) {
 }
 
 // ---------------------------------------------------------------- maze
+// Long (about 80 lines): the maze's steps in order (carve a spanning tree,
+// open the extra loops, draw walls on the canvas, name dead ends, place the
+// signs, starts and goals), sharing the cell grid.
 void maze(Random& r, const Params& p, Generated& out) {
   const int R = static_cast<int>(p.at("rows")), C = static_cast<int>(p.at("cols"));
   const int s = cells(p.at("cell_m")), w = cells(p.at("wall_m"));
