@@ -167,6 +167,16 @@
     const domain = [], range = [];
     OUTCOMES.domain.forEach(function (o, i) { if (present[o]) { domain.push(o); range.push(OUTCOMES.range[i]); } });
     Object.keys(present).forEach(function (o) { if (domain.indexOf(o) < 0) { domain.push(o); range.push('#17becf'); } });
+    // Shares of runs by outcome, one bar per set.
+    function shares(tooltip) {
+      return {
+        y: { field: 'set', type: 'nominal', title: null, sort: DATA.sets },
+        x: { field: 'episodes', type: 'quantitative', aggregate: 'sum', stack: 'normalize', title: 'share of runs (%)', axis: pct },
+        color: { field: 'outcome', type: 'nominal', scale: { domain: domain, range: range }, title: 'outcome' },
+        order: { field: 'order', type: 'quantitative' },
+        tooltip: tooltip,
+      };
+    }
     if (many) {
       // One environment at a time, or all pooled.
       const envs = ['(all environments)'].concat(DATA.environments);
@@ -178,13 +188,7 @@
         width: 560,
         height: { step: 16 },
         mark: 'bar',
-        encoding: {
-          y: { field: 'set', type: 'nominal', title: null, sort: DATA.sets },
-          x: { field: 'episodes', type: 'quantitative', aggregate: 'sum', stack: 'normalize', title: 'share of runs (%)', axis: pct },
-          color: { field: 'outcome', type: 'nominal', scale: { domain: domain, range: range }, title: 'outcome' },
-          order: { field: 'order', type: 'quantitative' },
-          tooltip: [{ field: 'set' }, { field: 'outcome' }, { field: 'episodes', aggregate: 'sum', title: 'runs' }],
-        },
+        encoding: shares([{ field: 'set' }, { field: 'outcome' }, { field: 'episodes', aggregate: 'sum', title: 'runs' }]),
       });
       return;
     }
@@ -196,13 +200,7 @@
         width: 560,
         height: { step: 16 },
         mark: 'bar',
-        encoding: {
-          y: { field: 'set', type: 'nominal', title: null, sort: DATA.sets },
-          x: { field: 'episodes', type: 'quantitative', aggregate: 'sum', stack: 'normalize', title: 'share of runs (%)', axis: pct },
-          color: { field: 'outcome', type: 'nominal', scale: { domain: domain, range: range }, title: 'outcome' },
-          order: { field: 'order', type: 'quantitative' },
-          tooltip: [{ field: 'env' }, { field: 'set' }, { field: 'outcome' }, { field: 'episodes', aggregate: 'sum', title: 'executions' }],
-        },
+        encoding: shares([{ field: 'env' }, { field: 'set' }, { field: 'outcome' }, { field: 'episodes', aggregate: 'sum', title: 'executions' }]),
       },
       transform: [{ calculate: 'indexof(' + JSON.stringify(domain) + ', datum.outcome)', as: 'order' }],
       resolve: { scale: { y: 'independent' } },
