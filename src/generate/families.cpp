@@ -115,7 +115,8 @@ Params resolve_params(const Family& f, const std::vector<std::pair<std::string, 
   Params p;
   for (const auto& i : f.params) p[i.name] = i.def;
   for (const auto& [k, v] : given) {
-    const auto it = std::find_if(f.params.begin(), f.params.end(), [&](const ParamInfo& i) { return i.name == k; });
+    const std::string& key = k;  // clang 14 (the fuzz build) cannot capture a structured binding
+    const auto it = std::find_if(f.params.begin(), f.params.end(), [&](const ParamInfo& i) { return i.name == key; });
     if (it == f.params.end()) {
       std::string known;
       for (const auto& i : f.params) known += (known.empty() ? "" : ", ") + i.name;

@@ -623,7 +623,7 @@ void SpecReader::read_family(const YAML::Node& item, const std::string& ip, std:
       } catch (const Error& err) {
         std::vector<std::string> known;
         for (const auto& i : fam->params) known.push_back(i.name);
-        const bool unknown = std::none_of(known.begin(), known.end(), [&](const std::string& k) { return k == key; });
+        const bool unknown = std::find(known.begin(), known.end(), key) == known.end();
         ctx.error(v, kp, unknown ? fmt::format("family {} has no parameter '{}'{}", fam->name, key, suggest(key, known))
                                  : std::string(err.what()));
       }
