@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include "support/chromium.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::test {
@@ -52,43 +53,6 @@ std::size_t drawn_chart(const std::string& dom, const std::string& id) {
   const auto marks = dom.find("class=\"marks\"", a);
   const auto next = dom.find("<div class=\"chart\" id=", a + 1);  // the next chart's box
   return marks != std::string::npos && (next == std::string::npos || marks < next) ? marks : std::string::npos;
-}
-
-std::string find_chromium() {
-  for (const char* c : {"/usr/bin/chromium", "/usr/bin/chromium-browser"})
-    if (access(c, X_OK) == 0) return c;
-  return "";
-}
-
-bool browser_skipped() {
-  const char* s = std::getenv("DEIXIS_SKIP_BROWSER");
-  return s && std::string(s) == "1";
-}
-
-// Runs argv (no shell) with stdout to `out_path`; returns the exit status.
-int run_program(const std::vector<std::string>& args, const std::string& out_path) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int o = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = open("/dev/null", O_WRONLY);
-    dup2(o, 1);
-    dup2(e, 2);
-    std::vector<std::string> copy = args;
-    std::vector<char*> argv;
-    for (auto& a : copy) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::vector<std::string> chromium_args(const std::string& dir, const std::string& tag) {
-  return {"/usr/bin/timeout", "180", find_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-          "--no-first-run", "--disable-background-networking", "--disable-component-update", "--disable-sync",
-          "--hide-scrollbars", "--user-data-dir=" + dir + "/chrome-" + tag, "--virtual-time-budget=30000"};
 }
 
 std::string dump_dom(const std::string& dir, const std::string& page) {

@@ -15,6 +15,7 @@
 #include "deixis/load/ros_map_file.hpp"
 #include "deixis/mapimport/import.hpp"
 #include "deixis/mapimport/landmarks.hpp"
+#include "support/map_files.hpp"
 #include "support/test_paths.hpp"
 
 namespace deixis::mapimport {
@@ -22,27 +23,10 @@ namespace {
 
 using test::write_temp_file;
 
-std::string dir() {
-  static const std::string d = test::temp_dir("mapimport");
-  return d;
-}
-
-std::string movingai(const std::string& name, const std::vector<std::string>& rows) {
-  std::string s = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth " + std::to_string(rows[0].size()) + "\nmap\n";
-  for (const auto& r : rows) s += r + "\n";
-  return write_temp_file(dir(), name, s);
-}
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
-geo::Ring rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+std::string dir() { return test::map_dir(); }
+std::string movingai(const std::string& name, const std::vector<std::string>& rows) { return test::movingai_file(name, rows); }
+std::string error_of(const std::function<void()>& f) { return test::input_error_of(f); }
+geo::Ring rect(double x0, double y0, double x1, double y1) { return test::rect_ring(x0, y0, x1, y1); }
 
 // ---- ROS map_server
 
