@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "deixis/advise/advise.hpp"
+#include "app/catalog_paths.hpp"
 #include "app/commands.hpp"
 #include "app/usage_error.hpp"
 #include "deixis/experiment/overrides.hpp"
@@ -18,6 +19,7 @@ namespace {
 
 struct AdviseArgs {
   std::string db, env, out, experiment, catalog_dir = "catalog";
+  const CLI::Option* catalog_option = nullptr;  // given on the command line, else found (catalog_paths.hpp)
   int add = 1, threads = 0;
   advise::Options opt;
 };
@@ -36,7 +38,7 @@ int run_advise(AdviseArgs& a) {
   }
   if (exp.empty()) throw UsageError(fmt::format("{} names no experiment file: give --experiment", a.db));
   load::ExperimentOptions lo;
-  lo.catalog_dir = a.catalog_dir;
+  lo.catalog_dir = catalog_dir(a.catalog_option, a.catalog_dir, {exp});
   lo.params_origin = "the sweep's --param";
   for (const auto& p : params) lo.params.push_back(experiment::parse_assignment(p));
   const auto spec = load::load_experiment(exp, lo);
@@ -78,7 +80,7 @@ void add_advise(CLI::App& app, int& exit_code) {
   cmd->add_option("--add", a->add, "Landmarks to propose")->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--out,-o", a->out, "Folder for NAME.yaml, NAME-advice.csv/.md/.svg")->required();
   cmd->add_option("--experiment", a->experiment, "The sweep's experiment file (default: the one its runs name)");
-  cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/)")->capture_default_str();
+  a->catalog_option = cmd->add_option("--catalog", a->catalog_dir, "Catalog folder (primitives.yaml, robots/; default: found, docs/catalog.md)");
   cmd->add_option("--threads", a->threads, "Threads of the confirmation run (default: all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-evaluations", a->opt.max_evaluations, "Candidate evaluations at most")
       ->check(CLI::Range(1, 100000))

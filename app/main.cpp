@@ -30,7 +30,8 @@ std::string unknown_option(CLI::App& app, int argc, char** argv) {
   }
   std::vector<std::string> known{"--help", "--help-all"};
   for (const auto* o : sub->get_options())
-    for (const auto& n : o->get_lnames()) known.push_back("--" + n);
+    for (const auto& n : o->get_lnames())
+      if (std::find(known.begin(), known.end(), "--" + n) == known.end()) known.push_back("--" + n);
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--") break;
