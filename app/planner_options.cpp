@@ -5,10 +5,6 @@
 namespace deixis::app {
 
 void add_planner_options(CLI::App* cmd, PlannerArgs& a) {
-  cmd->add_option("--search", a.search,
-                  "Planner search: fewest_commands (the robust plan with fewest commands) or greedy (the first robust plan)")
-      ->check(CLI::IsMember({"fewest_commands", "greedy"}))
-      ->capture_default_str();
   cmd->add_option("--max-commands", a.max_commands, "Planner bound: longest plan, or auto (from the reference length)")
       ->check([](const std::string& v) -> std::string {
         if (v == "auto") return "";
@@ -34,7 +30,6 @@ void add_planner_options(CLI::App* cmd, PlannerArgs& a) {
 
 plan::Bounds to_bounds(const PlannerArgs& a, bool validate_noise) {
   plan::Bounds b;
-  b.order = a.search == "greedy" ? plan::SearchOrder::greedy : plan::SearchOrder::fewest_commands;
   if (a.max_commands == "auto") b.max_commands_auto = true;
   else b.max_commands = std::stoi(a.max_commands);
   b.max_expansions = a.max_expansions;

@@ -12,7 +12,6 @@
 namespace deixis::app {
 
 struct PlannerArgs {
-  std::string search = "fewest_commands";  // or greedy (plan::SearchOrder)
   std::string max_commands = "6";   // N or auto
   std::uint64_t max_expansions = plan::Bounds{}.max_expansions;
   std::uint64_t max_plan_steps = plan::Bounds{}.max_plan_steps;

@@ -173,8 +173,6 @@ std::string config_json(const Spec& spec) {
                   {"min_success", b.min_success},
                   {"max_validated", b.max_validated},
                   {"planner_version", 2}};
-  // Only when not the default, so that the sweeps defined before the key keep their hashes.
-  if (b.order != plan::SearchOrder::fewest_commands) j["planner"]["search"] = plan::to_string(b.order);
   j["episode"] = {{"max_time_s", spec.episode.max_time_s}, {"max_steps", spec.episode.max_steps}};
   auto& params = j["params"] = json::object();
   for (const auto& [k, v] : spec.params) params[k] = v;

@@ -73,14 +73,6 @@ std::optional<double> positive_up_to(Ctx& ctx, const YAML::Node& n, const std::s
 // $.planner: the operator model's bounds, budgets and validation (docs/experiments.md).
 void read_planner(Ctx& ctx, const YAML::Node& n, plan::Bounds& b) {
   MapReader p(ctx, n, "$.planner");
-  if (auto x = p.get("search", false))
-    if (auto s = read_string(ctx, *x, "$.planner.search")) {
-      if (*s == "fewest_commands") b.order = plan::SearchOrder::fewest_commands;
-      else if (*s == "greedy") b.order = plan::SearchOrder::greedy;
-      else
-        ctx.error(*x, "$.planner.search", fmt::format("expected fewest_commands or greedy, got '{}'{}", *s,
-                                                      did_you_mean(*s, {"fewest_commands", "greedy"}, 4)));
-    }
   if (auto x = p.get("max_commands", false)) {
     if (x->IsScalar() && x->Scalar() == "auto") b.max_commands_auto = true;
     else if (auto v = int_in(ctx, *x, "$.planner.max_commands", 1, 40)) b.max_commands = static_cast<int>(*v);

@@ -220,44 +220,32 @@ BenchResult run_bench(const BenchOptions& opt) {
   // as in a sweep: control steps simulated per task by the planner (search
   // edges, cached ones included, and validation rollouts) and by executing
   // the chosen plan `repetitions` times.
-  // The same with planner.search: greedy (suffix _greedy): the first robust
-  // plan rather than the one with fewest commands, and how many tasks end with
-  // an accepted plan under each (the price of the speed, if any).
   if (opt.planning && std::filesystem::exists(opt.planning_experiment)) {
-    const auto defined = load::load_experiment(opt.planning_experiment);
-    for (const auto order : {plan::SearchOrder::fewest_commands, plan::SearchOrder::greedy}) {
-      auto spec = defined;
-      spec.planner.order = order;
-      const std::string suffix = order == plan::SearchOrder::greedy ? "_greedy" : "";
-      const auto points = experiment::sweep_points(spec);
-      const auto tasks = experiment::expand(spec, points);
-      log(fmt::format("planning cost: {} tasks of {}, search {}", tasks.size(), opt.planning_experiment, plan::to_string(order)));
-      run::Executor ex(spec, points);
-      ex.expect(tasks);
-      double plan_steps = 0, exec_steps = 0, plan_wall = 0, misses = 0, accepted = 0, commands = 0;
-      const std::uint64_t simulated0 = plan::simulated_steps();
-      for (const auto& t : tasks) {
-        const auto rec = ex.run(t);
-        plan_steps += static_cast<double>(rec.plan.sim_steps);
-        misses += static_cast<double>(rec.plan.cache_misses);
-        plan_wall += rec.plan.plan_wall_s;
-        if (rec.plan.status == "found" && rec.plan.accepted) ++accepted;
-        commands += static_cast<double>(rec.plan.n_commands);
-        for (const auto& e : rec.episodes) exec_steps += static_cast<double>(e.steps);
-      }
-      const double simulated = static_cast<double>(plan::simulated_steps() - simulated0);
-      const double n = static_cast<double>(std::max<std::size_t>(tasks.size(), 1));
-      // The work: steps the planner simulated (edge-cache misses, validation
-      // runs). The budget's accounting (cached edges counted too) apart.
-      out.values["plan_steps_per_task_catalog" + suffix] = simulated / n;
-      out.values["plan_steps_counted_per_task_catalog" + suffix] = plan_steps / n;
-      out.values["exec_steps_per_task_catalog" + suffix] = exec_steps / n;
-      out.values["plan_over_exec_steps_catalog" + suffix] = exec_steps > 0 ? simulated / exec_steps : 0;
-      out.values["plan_wall_s_catalog" + suffix] = plan_wall;
-      out.values["plan_edges_simulated_per_task_catalog" + suffix] = misses / n;
-      out.values["plan_accepted_tasks_catalog" + suffix] = accepted;
-      out.values["plan_commands_per_task_catalog" + suffix] = commands / n;
+    const auto spec = load::load_experiment(opt.planning_experiment);
+    const auto points = experiment::sweep_points(spec);
+    const auto tasks = experiment::expand(spec, points);
+    log(fmt::format("planning cost: {} tasks of {}", tasks.size(), opt.planning_experiment));
+    run::Executor ex(spec, points);
+    ex.expect(tasks);
+    double plan_steps = 0, exec_steps = 0, plan_wall = 0, misses = 0;
+    const std::uint64_t simulated0 = plan::simulated_steps();
+    for (const auto& t : tasks) {
+      const auto rec = ex.run(t);
+      plan_steps += static_cast<double>(rec.plan.sim_steps);
+      misses += static_cast<double>(rec.plan.cache_misses);
+      plan_wall += rec.plan.plan_wall_s;
+      for (const auto& e : rec.episodes) exec_steps += static_cast<double>(e.steps);
     }
+    const double simulated = static_cast<double>(plan::simulated_steps() - simulated0);
+    const double n = static_cast<double>(std::max<std::size_t>(tasks.size(), 1));
+    // The work: steps the planner simulated (edge-cache misses, validation
+    // runs). The budget's accounting (cached edges counted too) apart.
+    out.values["plan_steps_per_task_catalog"] = simulated / n;
+    out.values["plan_steps_counted_per_task_catalog"] = plan_steps / n;
+    out.values["exec_steps_per_task_catalog"] = exec_steps / n;
+    out.values["plan_over_exec_steps_catalog"] = exec_steps > 0 ? simulated / exec_steps : 0;
+    out.values["plan_wall_s_catalog"] = plan_wall;
+    out.values["plan_edges_simulated_per_task_catalog"] = misses / n;
   }
 
   // The runner's parallel efficiency T1 / (2 T2) on a fixed sweep, into throw-away databases.

@@ -29,21 +29,7 @@ const char* to_string(Status s) {
   return "unknown";
 }
 
-const char* to_string(SearchOrder o) {
-  switch (o) {
-    case SearchOrder::fewest_commands: return "fewest_commands";
-    case SearchOrder::greedy: return "greedy";
-  }
-  return "unknown";
-}
-
 namespace {
-
-// greedy: a command's priority is its target's distance from the goal plus
-// this much per command so far (m), so that of two routes toward the goal
-// the shorter one is tried first. Measured on experiments/bench-plan.yaml:
-// 0.5 m simulated the fewest steps of 0.5, 2, 4 and 8 (docs/performance.md).
-constexpr double kGreedyMetresPerCommand = 0.5;
 
 std::atomic<std::uint64_t> g_simulated_steps{0};  // relaxed: a statistic, never a result
 
@@ -242,12 +228,10 @@ struct Planner::Search {
     int parent;  // node the command starts from
     sim::Command cmd;
   };
-  // fewest_commands: (f, deeper first, the target's distance from the goal,
-  // cost driven so far, first queued). f is admissible (the proofs rest on
-  // it); within one f the command whose target is nearest the goal goes
-  // first, since a command ends near its target whatever its bound allows.
-  // greedy: (0, 0, that distance plus kGreedyMetresPerCommand per command,
-  // cost, first queued); f still decides what is queued at all.
+  // (f, deeper first, the target's distance from the goal, cost driven so
+  // far, first queued). f is admissible (the proofs rest on it); within one f
+  // the command whose target is nearest the goal goes first, since a command
+  // ends near its target whatever its bound allows.
   using Item = std::tuple<int, int, double, double, int>;
 
   const Planner& pl;
@@ -361,9 +345,7 @@ struct Planner::Search {
       const int f = d + commands_to(optimistic_gap(nodes[idx], c, tg));
       if (f > K) continue;  // no plan through it within the bound
       pending.push_back({idx, std::move(c)});
-      const int seq = static_cast<int>(pending.size()) - 1;
-      if (pl.bounds_.order == SearchOrder::greedy) open.emplace(0, 0, tg + kGreedyMetresPerCommand * d, nodes[idx].cost, seq);
-      else open.emplace(f, -d, tg, nodes[idx].cost, seq);
+      open.emplace(f, -d, tg, nodes[idx].cost, static_cast<int>(pending.size()) - 1);
     }
   }
 
@@ -389,11 +371,10 @@ struct Planner::Search {
   }
 
   // A complete candidate, judged from the true start under noise. True when
-  // the search is done: in fewest_commands order candidates come in order of
-  // length, so none later can beat an accepted plan that no run failed. (The
-  // sequential test stops an accepted run at the successes it needs, so no
-  // failure means the highest lower bound there is.) greedy stops there too,
-  // by definition (the first robust plan), and has no candidate cap.
+  // the search is done: candidates come in order of length, so none later can
+  // beat an accepted plan that no run failed. (The sequential test stops an
+  // accepted run at the successes it needs, so no failure means the highest
+  // lower bound there is.)
   bool take_candidate(int idx, const sim::Command& c) {
     Candidate cand{rebuild(idx, c), {}, ""};
     cand.v = pl.validate(start, goal, cand.commands, pair_seed);
@@ -407,7 +388,7 @@ struct Planner::Search {
       const auto& v = found.back().v;
       if (v.accepted && v.successes == v.runs) done = true;
     }
-    return done || (pl.bounds_.order == SearchOrder::fewest_commands && out.candidates >= pl.bounds_.max_validated);
+    return done || out.candidates >= pl.bounds_.max_validated;
   }
 
   void run(const sim::RobotState& s0) {

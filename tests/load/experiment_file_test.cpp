@@ -342,21 +342,6 @@ TEST_F(ExperimentTest, NaNAndOutOfRangeValues) {
   expect_error("environments: [room_a]\nprimitive_sets: [paper]\nrepetitions: 2\ntraces: 3\n", 4, "$.traces",
                "cannot exceed repetitions");
   expect_error(std::string(kBase) + "planner:\n  max_commands: 0\n", 7, "$.planner.max_commands", "between 1 and 40");
-  expect_error(std::string(kBase) + "planner:\n  search: greed\n", 7, "$.planner.search", "did you mean 'greedy'");
-}
-
-// planner.search: greedy is part of the definition; the default leaves the
-// configuration (and so every hash of the sweeps written before the key) as it was.
-TEST_F(ExperimentTest, SearchOrderIsInTheConfigurationOnlyWhenNotTheDefault) {
-  const auto base = load(kBase);
-  EXPECT_EQ(base.planner.order, plan::SearchOrder::fewest_commands);
-  const auto same = load(std::string(kBase) + "planner:\n  search: fewest_commands\n");
-  EXPECT_EQ(experiment::config_json(same), experiment::config_json(base));
-  EXPECT_FALSE(nlohmann::json::parse(experiment::config_json(base))["planner"].contains("search"));
-  const auto greedy = load(std::string(kBase) + "planner:\n  search: greedy\n");
-  EXPECT_EQ(greedy.planner.order, plan::SearchOrder::greedy);
-  EXPECT_EQ(nlohmann::json::parse(experiment::config_json(greedy))["planner"]["search"], "greedy");
-  EXPECT_NE(experiment::config_hash(experiment::config_json(greedy)), experiment::config_hash(experiment::config_json(base)));
 }
 
 TEST_F(ExperimentTest, EmptyOrRepeatedSweeps) {

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <functional>
 
-#include <fmt/format.h>
-
 #include "deixis/geometry/free_space.hpp"
 #include "deixis/plan/planner.hpp"
 #include "deixis/primitives/catalog.hpp"
@@ -207,66 +205,6 @@ TEST(Planner, NoPlanAgreesWithEnumeratingEverySequence) {
       EXPECT_EQ(static_cast<int>(p.commands.size()), shortest) << c.file << " " << c.set << " k=" << c.k;
     }
   }
-}
-
-// greedy changes which plan is found first, never what is proved: on the
-// cases above it proves no_plan exactly where fewest_commands does, and where
-// both find a plan, greedy's is no shorter and its noise-free run reaches the goal.
-TEST(Planner, GreedyProvesWhatFewestCommandsProves) {
-  struct Case {
-    const char* file;
-    const char* start;
-    const char* goal;
-    const char* set;
-    int k;
-  };
-  for (const Case& c : {Case{"staircase.yaml", "foot", "top", "approach_only", 2},
-                        Case{"staircase.yaml", "foot", "top", "approach_only", 3},
-                        Case{"staircase.yaml", "foot", "top", "full", 2},
-                        Case{"barrier.yaml", "west", "behind", "approach_only", 3},
-                        Case{"barrier.yaml", "west", "behind", "paper", 2},
-                        Case{"barrier.yaml", "west", "behind", "paper", 3}}) {
-    for (bool noise : {false, true}) {
-      plan::Bounds b;
-      b.max_commands = c.k;
-      b.validate_noise = noise;
-      Fixture ff(c.file), fg(c.file);
-      const auto fewest = ff.plan(c.start, c.goal, c.set, b);
-      b.order = plan::SearchOrder::greedy;
-      const auto greedy = fg.plan(c.start, c.goal, c.set, b);
-      const std::string what = fmt::format("{} {} k={} noise={}: {} | {}", c.file, c.set, c.k, noise, fewest.detail, greedy.detail);
-      ASSERT_TRUE(fewest.status == plan::Status::found || fewest.status == plan::Status::no_plan) << what;
-      EXPECT_EQ(greedy.status, fewest.status) << what;
-      if (greedy.status != plan::Status::found) continue;
-      EXPECT_GE(greedy.commands.size(), fewest.commands.size()) << what;
-      EXPECT_EQ(greedy.validation.accepted, fewest.validation.accepted) << what;
-      sim::Options nominal;
-      nominal.noise = false;
-      EXPECT_EQ(fg.sim.run(sim::start_state(*fg.env.find_start(c.start)), greedy.commands, nominal, fg.env.find_goal(c.goal))
-                    .outcome,
-                sim::Outcome::reached)
-          << what;
-    }
-  }
-}
-
-// What greedy is for: a long pair in a real room (the rock field's rim to the
-// sample site, 8 commands at least) is found with fewer states expanded and
-// fewer edges simulated, and the plan it returns is accepted as well.
-TEST(Planner, GreedySearchesLessOnALongPair) {
-  Fixture ff("environments/planetary_rock_field.yaml", true);
-  Fixture fg("environments/planetary_rock_field.yaml", true);
-  plan::Bounds b;
-  b.max_commands_auto = true;
-  const auto fewest = ff.plan("northwest_rim", "sample_site", "paper", b);
-  b.order = plan::SearchOrder::greedy;
-  const auto greedy = fg.plan("northwest_rim", "sample_site", "paper", b);
-  ASSERT_EQ(fewest.status, plan::Status::found) << fewest.detail;
-  ASSERT_EQ(greedy.status, plan::Status::found) << greedy.detail;
-  EXPECT_TRUE(greedy.validation.accepted) << greedy.detail;
-  EXPECT_LT(greedy.expansions, fewest.expansions);
-  EXPECT_LT(greedy.cache_misses, fewest.cache_misses);
-  EXPECT_GE(greedy.commands.size(), fewest.commands.size());
 }
 
 // The model's bounds (Primitive::reach and end_radius) hold for the commands

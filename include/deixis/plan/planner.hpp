@@ -39,16 +39,7 @@ enum class Status {
 };
 const char* to_string(Status s);
 
-// Which plan the search looks for (docs/planner.md). Proofs (no_plan) are the
-// same either way: both exhaust the same bounded model before saying none.
-enum class SearchOrder {
-  fewest_commands,  // A* on the number of commands: candidates in order of length, the robust plan with fewest commands
-  greedy,           // best first toward the goal: the first robust plan found, not necessarily the shortest
-};
-const char* to_string(SearchOrder o);
-
 struct Bounds {
-  SearchOrder order = SearchOrder::fewest_commands;
   int max_commands = 6;            // longest plan
   bool max_commands_auto = false;  // per pair: max(max_commands, from the reference length and tracking range)
   std::uint64_t max_expansions = 6000;       // search states expanded per pair and set
@@ -62,8 +53,7 @@ struct Bounds {
   bool validate_noise = true;      // false: one nominal rollout per candidate (the noise-free operator)
   int validation_runs = 20;        // rollouts per candidate at most (sequential: stops once the decision is known)
   double min_success = 0.8;        // accepted when the Wilson 95% lower bound of its success is at least this
-  int max_validated = 12;          // fewest_commands: candidates validated per search before the best is chosen
-                                   // (greedy validates until the first accepted one, within max_plan_steps)
+  int max_validated = 12;          // candidates validated per search before the best is chosen
   // Budgets of each rollout: the evaluation's episode budget (experiment `episode`).
   std::uint64_t rollout_max_steps = 200000;  // control periods
   double rollout_max_time_s = 900.0;         // s of simulated time
