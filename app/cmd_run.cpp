@@ -99,7 +99,7 @@ void print_table(const store::ResultStore& db) {
   }
   std::string head = fmt::format("{:<{}}  {:<{}}  ", "environment", w_env, "primitive_set", w_set);
   if (swept) head += fmt::format("{:<{}}  ", "sweep_point", w_pt);
-  // Existence, coverage (a range while budget_exhausted pairs are unknown) and
+  // Existence, coverage (a range while some pairs are unknown: budget_exhausted, search_cut) and
   // the found plans' success; budget_exhausted is counted apart from no_plan.
   std::printf("%s%6s  %9s  %5s  %7s  %6s  %11s  %9s  %8s  %13s  %8s  %13s  %13s\n", head.c_str(), "pairs", "reachable",
               "found", "no_plan", "budget", "unreachable", "existence", "success", "95% (pairs)", "feasible",
@@ -115,7 +115,8 @@ void print_table(const store::ResultStore& db) {
                 report::coverage_text(r).c_str());
   }
   std::printf("(budget: pairs whose planning budget ran out, unknown; coverage low-high: unknown pairs as failures "
-              "- as successes; success: all executions, pairs without a plan as failures; feasible: executions of "
+              "- as successes, unknown being those and the pairs whose plan was never accepted, failed, and came from "
+              "a search cut short by planner.max_validated or a budget; success: all executions, pairs without a plan as failures; feasible: executions of "
               "the pairs with a plan (reachable and planned); 95%% (pairs): a bootstrap over pairs, a pair's runs "
               "being one cluster)\n");
 }

@@ -103,6 +103,13 @@ bool better(const Candidate& a, const Candidate& b) {
   return a.v.nominal_path_length_m < b.v.nominal_path_length_m;
 }
 
+// The words for a found plan that was never accepted, when the search was cut.
+std::string cut_words(const std::string& budget) {
+  if (budget.empty()) return "";
+  return fmt::format("; unknown whether a robust plan exists: the search stopped at {} before one was accepted",
+                     budget == "max_validated" ? "planner.max_validated candidates" : "the budget " + budget);
+}
+
 }  // namespace
 
 std::uint64_t simulated_steps() { return g_simulated_steps.load(std::memory_order_relaxed); }
@@ -388,7 +395,10 @@ struct Planner::Search {
       const auto& v = found.back().v;
       if (v.accepted && v.successes == v.runs) done = true;
     }
-    return done || out.candidates >= pl.bounds_.max_validated;
+    if (done) return true;
+    if (out.candidates < pl.bounds_.max_validated) return false;
+    out.budget = "max_validated";  // stopped before a plan was accepted: a robust one may still exist
+    return true;
   }
 
   void run(const sim::RobotState& s0) {
@@ -436,12 +446,14 @@ struct Planner::Search {
       out.validation = best->v;
       out.nominal_path_length_m = best->v.nominal_path_length_m;
       out.nominal_time_s = best->v.nominal_time_s;
-      out.budget.clear();
+      // A budget or the candidate cap that stopped the search before a plan
+      // was accepted stays: whether a robust plan exists is then unknown.
+      if (best->v.accepted) out.budget.clear();
       out.detail = fmt::format("{} command{}, {}/{} validation runs reached the goal (lower bound {:.2f}{}); {} candidate{} "
-                               "after {} expansions",
+                               "after {} expansions{}",
                                out.commands.size(), out.commands.size() == 1 ? "" : "s", best->v.successes, best->v.runs,
                                best->v.lower, best->v.accepted ? ", accepted" : ", below planner.min_success",
-                               out.candidates, out.candidates == 1 ? "" : "s", out.expansions);
+                               out.candidates, out.candidates == 1 ? "" : "s", out.expansions, cut_words(out.budget));
       return;
     }
     if (!out.budget.empty()) {
@@ -526,7 +538,7 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
       own.validation = best.v;
       own.nominal_path_length_m = best.v.nominal_path_length_m;
       own.nominal_time_s = best.v.nominal_time_s;
-      own.budget.clear();
+      if (best.v.accepted) own.budget.clear();  // else this set's own search says whether it was cut
       own.chosen_from = best.from;
       // The figures beside this text (expansions, candidates) are this set's
       // own search, not the subset's: say so, with those numbers.
@@ -534,7 +546,8 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
                                "bound {:.2f}{}); this set's own search: {} candidate{} after {} expansions",
                                own.commands.size(), own.commands.size() == 1 ? "" : "s", best.from, best.v.successes,
                                best.v.runs, best.v.lower, best.v.accepted ? ", accepted" : ", below planner.min_success",
-                               own.candidates, own.candidates == 1 ? "" : "s", own.expansions);
+                               own.candidates, own.candidates == 1 ? "" : "s", own.expansions) +
+                   cut_words(own.budget);
     }
     return own;
   });

@@ -215,6 +215,7 @@ std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
     if (p.covered()) ++r.successful_pairs;
     if (p.plan_status == "no_plan") ++r.no_plan_pairs;
     if (p.budget_exhausted()) ++r.budget_exhausted_pairs;
+    if (p.coverage_unknown() && p.planned()) ++r.search_cut_pairs;
     if (p.plan_status == "unreachable") ++r.unreachable_pairs;
     if (p.plan_status == "no_visible_landmark") ++r.no_visible_landmark_pairs;
     if (p.plan_status == "error" || p.plan_status == "crashed" || p.task_status != "done") ++r.failed_pairs;
@@ -238,7 +239,7 @@ std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
     r.mean_spl = ratio(spl[g], static_cast<double>(r.episodes));
     r.existence = ratio(r.planned_pairs, r.reachable_pairs);
     r.coverage_low = r.coverage;
-    r.coverage_high = ratio(r.successful_pairs + r.budget_exhausted_pairs, r.reachable_pairs);
+    r.coverage_high = ratio(r.successful_pairs + r.budget_exhausted_pairs + r.search_cut_pairs, r.reachable_pairs);
     r.coverage_low_ci = wilson(r.successful_pairs, r.reachable_pairs);
     r.plan_success_rate = ratio(static_cast<double>(r.found_successes), static_cast<double>(r.found_episodes));
     r.plan_success_ci = cluster_bootstrap(found_runs[g]);
@@ -337,7 +338,7 @@ std::string coverage_csv(const std::vector<CoverageRow>& rows) {
                              "plan_success_rate", "plan_success_lo", "plan_success_hi", "success_rate_lo",
                              "success_rate_hi", "executions", "mean_spl_lo", "mean_spl_hi", "mean_soft_spl",
                              "mean_soft_spl_lo", "mean_soft_spl_hi", "mean_goal_distance_m", "goal_distance_lo_m",
-                             "goal_distance_hi_m"});
+                             "goal_distance_hi_m", "search_cut_pairs"});
   for (const auto& r : rows)
     out += csv_row({r.experiment, r.environment, r.primitive_set, r.sweep_point, std::to_string(r.pairs),
                     std::to_string(r.reachable_pairs), std::to_string(r.planned_pairs),
@@ -351,7 +352,8 @@ std::string coverage_csv(const std::vector<CoverageRow>& rows) {
                     value(r.plan_success_ci.hi), value(r.success_ci.lo), value(r.success_ci.hi),
                     std::to_string(r.executions), value(r.mean_spl_ci.lo), value(r.mean_spl_ci.hi),
                     value(r.mean_soft_spl), value(r.mean_soft_spl_ci.lo), value(r.mean_soft_spl_ci.hi),
-                    value(r.mean_goal_distance_m), value(r.goal_distance_ci.lo), value(r.goal_distance_ci.hi)});
+                    value(r.mean_goal_distance_m), value(r.goal_distance_ci.lo), value(r.goal_distance_ci.hi),
+                    std::to_string(r.search_cut_pairs)});
   return out;
 }
 

@@ -187,13 +187,13 @@ json index_data(const ReportModel& m) {
     for (int ti : ids) {
       const auto& t = m.tasks[ti];
       reachable = reachable || t.p.reachable();
-      unknown = unknown || t.p.budget_exhausted();
+      unknown = unknown || t.p.coverage_unknown();
       if (first.empty() && t.p.reachable() && t.p.successful()) first = t.p.key.primitive_set;
     }
     // A pair that a larger set fails is not filed under its first covering set alone.
     ++needed[{std::get<0>(key),
               worse.count(key) ? std::string("covered, but a larger set fails")
-              : first.empty()  ? (!reachable ? "unreachable" : unknown ? "unknown (budget exhausted)" : "not covered")
+              : first.empty()  ? (!reachable ? "unreachable" : unknown ? "unknown (budget or search cut)" : "not covered")
                                : first}];
   }
   json nd = json::array();

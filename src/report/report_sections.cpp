@@ -115,7 +115,8 @@ std::string summary_html(const ReportModel& m) {
        "reachable start-goal pairs for which the planner found a plan. <b>Coverage</b>: share of reachable pairs "
        "whose plan succeeded in more than half of its executions; while some pairs are "
        "<span class=\"cell-key budget\">unknown</span> (the planning budget ran out before a plan was found or "
-       "proved impossible) it is a range: low counts them as failures, high as successes. <b>Success</b>: the share "
+       "proved impossible, or a found plan was never accepted and failed, and the search stopped at "
+       "<code>planner.max_validated</code> candidates or a budget before a robust one turned up) it is a range: low counts them as failures, high as successes. <b>Success</b>: the share "
        "of executions of the found plans that reached the goal, with a 95% interval that resamples pairs (the runs "
        "of one plan are one cluster, not independent trials). <b>Success rate</b>: all executions, failures of "
        "pairs without a plan included, with the same interval over pairs; coverage and existence intervals are 95% "
@@ -196,11 +197,11 @@ std::string pivot_html(const ReportModel& m) {
         const std::string style =
             std::isfinite(r.coverage) ? fmt::format(" style=\"background:{}\"", rate_colour(r.coverage)) : "";
         row += fmt::format(
-            "<td class=\"pv\"{} title=\"{} of {} reachable pairs covered ({} unknown: budget exhausted); plans "
+            "<td class=\"pv\"{} title=\"{} of {} reachable pairs covered ({} unknown: budget exhausted or search cut); plans "
             "found for {}; {} of {} executions of found plans reached the goal\"><b class=\"coverage\">{}</b>"
             "<br><span class=\"existence\">exists {}</span> · <span class=\"plan-success\">success {}</span> "
             "<small>{}</small></td>",
-            style, r.successful_pairs, r.reachable_pairs, r.budget_exhausted_pairs, r.planned_pairs,
+            style, r.successful_pairs, r.reachable_pairs, r.budget_exhausted_pairs + r.search_cut_pairs, r.planned_pairs,
             r.found_successes, r.found_episodes, html_escape(coverage_range(r)), pct(r.existence),
             pct(r.plan_success_rate), pct_interval(r.plan_success_ci));
       }
@@ -221,6 +222,9 @@ std::string cell_title(const TaskData& t) {
   if (t.p.task_status != "done") s += fmt::format("task {}: {}\n", t.p.task_status, t.p.error);
   if (t.p.planned())
     s += fmt::format("plan ({} command{}): {}\n", t.p.n_commands, t.p.n_commands == 1 ? "" : "s", t.p.words);
+  if (t.p.search_cut())
+    s += fmt::format("never accepted, and the search stopped at {} first: a robust plan may exist\n",
+                     t.p.plan.budget == "max_validated" ? "planner.max_validated candidates" : t.p.plan.budget);
   else
     s += fmt::format("{}: {}{}\n",
                      t.p.budget_exhausted()           ? "unknown, budget exhausted"
@@ -431,7 +435,8 @@ std::string needed_html(const ReportModel& m, const PageIndex& pg) {
   const auto by_ends = m.pairs_by_ends();
   h += "<h3>Which set each pair needs</h3>\n<p class=\"help\">Each cell: the first set that covers the pair and the "
        "primitives its plan uses; <span class=\"cell-key noplan\">none</span> no set covers it; <span "
-       "class=\"cell-key budget\">unknown</span> no set covers it and a set's planning budget ran out on it. Click "
+       "class=\"cell-key budget\">unknown</span> no set covers it and a set's planning budget ran out on it (or its search stopped before it accepted a "
+       "plan). Click "
        "to open the pair on the map.</p>\n";
   h += sweep_select(m, "catalog-sweep");
   for (std::size_t k = 0; k < m.points.size(); ++k) {
@@ -457,7 +462,7 @@ std::string needed_html(const ReportModel& m, const PageIndex& pg) {
           for (int ti : it->second) {
             const auto& t = m.tasks[ti];
             reachable = reachable || t.p.reachable();
-            unknown = unknown || t.p.budget_exhausted();
+            unknown = unknown || t.p.coverage_unknown();
             title += fmt::format("{}: {} of {} reached{}\n", t.p.key.primitive_set, t.p.successes, t.p.repetitions,
                                  t.p.planned() ? " – " + t.p.words : " – " + t.p.plan_status);
             if (first < 0 && t.p.reachable() && t.p.successful()) first = ti;
@@ -471,7 +476,7 @@ std::string needed_html(const ReportModel& m, const PageIndex& pg) {
                              m.set_colour(t.p.key.primitive_set), pg.task_local.at(first), html_escape(title),
                              html_escape(t.p.key.primitive_set), html_escape(fmt::format("{}", fmt::join(prims, ", "))));
           } else {
-            // Not covered by any set; "unknown" when a set's budget ran out on it (it might have a plan).
+            // Not covered by any set; "unknown" when a set's budget ran out on it or its search was cut (it might have a plan).
             h += fmt::format("<td class=\"cell {}\" title=\"{}\">{}</td>",
                              !reachable ? "unreachable" : unknown ? "unknown" : "uncovered", html_escape(title),
                              !reachable ? "n/r" : unknown ? "unknown" : "none");

@@ -207,6 +207,40 @@ TEST(Planner, NoPlanAgreesWithEnumeratingEverySequence) {
   }
 }
 
+// "found" without an accepted plan says whether the search was cut: stopped
+// at the candidate cap, the plan keeps "max_validated" as its budget (a
+// robust plan may exist); with every candidate validated and none accepted
+// the budget is empty (none exists within the bounds).
+TEST(Planner, UnacceptedPlanSaysWhetherTheSearchWasCut) {
+  Fixture f("staircase.yaml");
+  plan::Bounds b;
+  b.max_commands = 3;
+  b.min_success = 1.0;  // no run count can reach a lower bound of 1: nothing is ever accepted
+  b.validation_runs = 3;
+  b.max_validated = 1;
+  const auto cut = f.plan("foot", "top", "approach_only", b);
+  ASSERT_EQ(cut.status, plan::Status::found) << cut.detail;
+  EXPECT_FALSE(cut.validation.accepted);
+  EXPECT_EQ(cut.candidates, 1);
+  EXPECT_EQ(cut.budget, "max_validated");
+  EXPECT_NE(cut.detail.find("unknown whether a robust plan exists"), std::string::npos) << cut.detail;
+  b.max_validated = 10000;
+  Fixture g("staircase.yaml");
+  const auto all = g.plan("foot", "top", "approach_only", b);
+  ASSERT_EQ(all.status, plan::Status::found) << all.detail;
+  EXPECT_FALSE(all.validation.accepted);
+  EXPECT_GE(all.candidates, 1);
+  EXPECT_EQ(all.budget, "") << all.detail;
+  // Accepted: nothing is unknown, whatever stopped the search.
+  b.min_success = 0.0;
+  b.max_validated = 1;
+  Fixture h("staircase.yaml");
+  const auto ok = h.plan("foot", "top", "approach_only", b);
+  ASSERT_EQ(ok.status, plan::Status::found) << ok.detail;
+  EXPECT_TRUE(ok.validation.accepted);
+  EXPECT_EQ(ok.budget, "");
+}
+
 // The model's bounds (Primitive::reach and end_radius) hold for the commands
 // the planner simulates in the bundled environments: none was left uncounted.
 TEST(Planner, CommandsStayWithinTheModelsBoundsInBundledRooms) {

@@ -122,6 +122,45 @@ TEST(Measures, CountsExistenceCoverageRangeAndPlanSuccess) {
   EXPECT_EQ(r[col("coverage")], r[col("coverage_low")]);
 }
 
+// A found plan that was never accepted, from a search the candidate cap or a
+// budget cut short, leaves open whether a robust plan exists: when its own
+// plan fails the pair counts as unknown (in coverage_high), never as proved
+// uncovered; an exhausted search's unaccepted plan is a known failure.
+TEST(Measures, UnacceptedPlanOfACutSearchIsUnknown) {
+  const auto dir = test::temp_dir("measures-cut");
+  auto task = [](const char* start, int successes, bool accepted, const char* budget) {
+    auto t = sample_task({.start = start, .repetitions = 4, .successes = successes});
+    t.plan.accepted = accepted;
+    t.plan.budget = budget;
+    return t;
+  };
+  std::vector<store::TaskRecord> t;
+  t.push_back(task("p1", 4, true, ""));                // covered, accepted
+  t.push_back(task("p2", 1, false, "max_validated"));  // fails; the cap stopped the search: unknown
+  t.push_back(task("p3", 0, false, "max_plan_steps")); // fails; the step budget stopped it: unknown
+  t.push_back(task("p4", 1, false, ""));               // fails; the search was exhausted: known
+  t.push_back(task("p5", 3, false, "max_validated"));  // cut, but its plan works: covered
+  {
+    auto s = store::ResultStore::open(dir + "/r.db", sample_meta());
+    s.write_tasks(t);
+  }
+  const auto s = store::ResultStore::open_read_only(dir + "/r.db");
+  const auto rows = coverage_rows(s);
+  ASSERT_EQ(rows.size(), 1u);
+  const auto& r = rows[0];
+  EXPECT_EQ(r.reachable_pairs, 5);
+  EXPECT_EQ(r.successful_pairs, 2);
+  EXPECT_EQ(r.budget_exhausted_pairs, 0);
+  EXPECT_EQ(r.search_cut_pairs, 2);
+  EXPECT_DOUBLE_EQ(r.coverage_low, 2.0 / 5);
+  EXPECT_DOUBLE_EQ(r.coverage_high, 4.0 / 5);
+  EXPECT_EQ(coverage_text(r), "40.0-80.0%");
+  const auto csv = test::parse_csv(coverage_csv(rows));
+  const auto at = std::find(csv[0].begin(), csv[0].end(), "search_cut_pairs");
+  ASSERT_NE(at, csv[0].end());
+  EXPECT_EQ(csv[1][static_cast<std::size_t>(at - csv[0].begin())], "2");
+}
+
 TEST(Measures, TasksCsvCarriesEveryPlanningFigure) {
   const auto dir = test::temp_dir("measures");
   auto t = sample_task({.plan_status = "budget_exhausted", .successes = 0});

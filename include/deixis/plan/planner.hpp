@@ -77,7 +77,9 @@ struct Plan {
   double nominal_path_length_m = 0;    // the plan's path, noise off
   double nominal_time_s = 0;
   int max_commands = 0;                // the command bound used (after max_commands: auto)
-  std::string budget;                  // budget_exhausted: max_expansions | max_plan_steps
+  std::string budget;                  // what cut the search: max_expansions | max_plan_steps, or max_validated
+                                       // (the candidate cap); set with budget_exhausted, and with found when no
+                                       // candidate was accepted (a robust plan may exist: unknown); else ""
   int excluded = 0;                    // simulated commands beyond the model's bounds (reach, end radius), not counted
   std::string excluded_example;        // the first of them, in words
   double best_distance_m = -1;         // m, closest a searched state came to the goal disc (0: inside)

@@ -48,6 +48,13 @@ struct PairSummary {
   bool planned() const { return plan_status == "found"; }
   // Unknown: the planner's budget ran out before it found a plan or proved there is none.
   bool budget_exhausted() const { return plan_status == "budget_exhausted"; }
+  // Found, but no candidate was accepted before the candidate cap or a budget
+  // stopped the search: a robust plan may exist (databases before this field
+  // was kept for found plans read as not cut).
+  bool search_cut() const { return planned() && !plan.accepted && !plan.budget.empty(); }
+  // Whether the pair could be covered is unknown: no plan within the budget,
+  // or an uncovered plan from a cut search.
+  bool coverage_unknown() const { return budget_exhausted() || (search_cut() && !covered()); }
   // A pair succeeds when more than half of its repetitions reached the goal.
   bool successful() const { return 2 * successes > repetitions; }
   bool covered() const { return reachable() && successful(); }
@@ -66,6 +73,7 @@ struct CoverageRow {
   int successful_pairs = 0;  // covered: reachable and PairSummary::successful
   int no_plan_pairs = 0;           // proved: no command sequence within the bounds
   int budget_exhausted_pairs = 0;  // unknown: a budget ran out first
+  int search_cut_pairs = 0;        // unknown: found, not covered, and no plan accepted before the search was cut
   int unreachable_pairs = 0;
   int no_visible_landmark_pairs = 0;
   int failed_pairs = 0;            // task error or crash (plan status error | crashed)
@@ -76,7 +84,7 @@ struct CoverageRow {
   double mean_spl = std::numeric_limits<double>::quiet_NaN();      // mean SPL over episodes (failures count 0)
   double existence = std::numeric_limits<double>::quiet_NaN();     // planned_pairs / reachable_pairs
   double coverage_low = std::numeric_limits<double>::quiet_NaN();  // unknown pairs counted as failures
-  double coverage_high = std::numeric_limits<double>::quiet_NaN(); // (covered + budget_exhausted) / reachable
+  double coverage_high = std::numeric_limits<double>::quiet_NaN(); // (covered + budget_exhausted + search_cut) / reachable
   // The chosen plans' success over found pairs, found_successes / found_episodes,
   // with a 95% interval that treats each pair's runs as one cluster (cluster_bootstrap).
   double plan_success_rate = std::numeric_limits<double>::quiet_NaN();

@@ -39,7 +39,9 @@ struct PlanInfo {
   std::uint64_t cache_hits = 0, cache_misses = 0;
   double plan_wall_s = 0;          // wall-clock seconds spent planning (not part of results identity)
   // The trusted-catalog fields (store schema 2).
-  std::string budget;              // budget_exhausted: the budget that ran out (max_expansions | max_plan_steps); else ""
+  std::string budget;              // what cut the search (max_expansions | max_plan_steps | max_validated): with
+                                   // budget_exhausted, and with found when no plan was accepted (unknown whether a
+                                   // robust one exists); else ""
   double best_distance_m = -1;     // m, closest any searched state came to the goal disc (0 inside); -1 not searched
   int max_commands = 0;            // the command bound this search used (after max_commands: auto)
   int candidates = 0;              // complete candidate plans validated

@@ -100,7 +100,7 @@
   // ---------- catalog question ----------
   function neededChart() {
     if (!INDEX || !DATA.needed.length) return;
-    const domain = DATA.sets.concat(['covered, but a larger set fails', 'not covered', 'unknown (budget exhausted)', 'unreachable']);
+    const domain = DATA.sets.concat(['covered, but a larger set fails', 'not covered', 'unknown (budget or search cut)', 'unreachable']);
     const range = DATA.set_colours.concat(['#000000', '#bbbbbb', '#f6d27a', '#eeeeee']);
     embed('chart-needed', {
       title: { text: 'Pairs by the first primitive set that covers them', anchor: 'start', fontSize: 13 },
