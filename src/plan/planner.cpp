@@ -464,9 +464,12 @@ struct Planner::Search {
       return;
     }
     out.status = Status::no_plan;
-    out.detail = fmt::format("proved: no sequence of at most {} commands from [{}] ends inside the goal ({} states "
-                             "expanded; closest approach {:.2f} m{})",
-                             K, fmt::join(set, ", "), out.expansions, out.best_distance_m,
+    // The proof is about the model, in which states in one place are one
+    // state (the first to reach it): say so, with the place's size.
+    out.detail = fmt::format("proved: no sequence of at most {} commands from [{}] ends inside the goal, states within "
+                             "{:g} m and {:g} deg taken as one ({} states expanded; closest approach {:.2f} m{})",
+                             K, fmt::join(set, ", "), pl.bounds_.dedup_xy, rad2deg(pl.bounds_.dedup_heading),
+                             out.expansions, out.best_distance_m,
                              out.excluded ? fmt::format("; {} commands beyond the model's bounds not counted, e.g. {}",
                                                         out.excluded, out.excluded_example)
                                           : "");
