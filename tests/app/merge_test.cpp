@@ -53,6 +53,27 @@ TEST(MergeCommand, TwoShardsGiveTheSameReportAsOneDatabase) {
     EXPECT_EQ(read_file(dir + "/r_all/" + f), read_file(dir + "/r_one/" + f)) << f;
 }
 
+// Shards written by different builds merge, with a warning naming the builds.
+TEST(MergeCommand, ShardsOfDifferentBuildsMergeWithAWarning) {
+  const auto dir = temp_dir("merge-app");
+  auto meta = sample_meta();
+  meta.code_version = "0.9.0 (abc1234)";
+  shard(dir + "/s0.db", {sample_task({.start = "a"})}, meta);
+  meta.code_version = "0.9.1 (def5678)";
+  shard(dir + "/s1.db", {sample_task({.start = "b"})}, meta);
+  const auto m = run_deixis({"merge", dir + "/all.db", dir + "/s0.db", dir + "/s1.db"});
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_NE(m.err.find("warning: " + dir + "/all.db now holds results written by 2 builds of deixis (0.9.0 (abc1234), "
+                       "0.9.1 (def5678))"),
+            std::string::npos)
+      << m.err;
+  shard(dir + "/t0.db", {sample_task({.start = "a"})}, meta);
+  shard(dir + "/t1.db", {sample_task({.start = "b"})}, meta);
+  const auto same = run_deixis({"merge", dir + "/same.db", dir + "/t0.db", dir + "/t1.db"});
+  ASSERT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_EQ(same.err.find("warning"), std::string::npos) << same.err;
+}
+
 TEST(MergeCommand, AnOverlappingEqualTaskIsKeptOnce) {
   const auto dir = temp_dir("merge-app");
   const auto a = sample_task({.start = "a"});
