@@ -331,7 +331,13 @@
       return 'unknown: the planning budget ran out' + (t.budget ? ' (' + t.budget + ')' : '') + (t.plan_detail ? ': ' + t.plan_detail : '');
     if (t.plan_status === 'no_plan') return 'none within the bounds (proved)' + (t.plan_detail ? ': ' + t.plan_detail : '');
     if (t.plan_status !== 'found') return 'no plan (' + t.plan_status + ')' + (t.plan_detail ? ': ' + t.plan_detail : '');
-    return t.words || t.commands.map(function (c) { return c.primitive + ' ' + c.labels.join(' + '); }).join(', then ');
+    const words = t.words || t.commands.map(function (c) { return c.primitive + ' ' + c.labels.join(' + '); }).join(', then ');
+    // A found plan keeps a budget only when it was never accepted and the search was cut.
+    if (t.budget)
+      return words + ' (never accepted; the search stopped at ' +
+        (t.budget === 'max_validated' ? 'planner.max_validated candidates' : 'the budget ' + t.budget) +
+        ' first: a robust plan may exist)';
+    return words;
   }
 
   function selectPair(article, taskIndex) {
