@@ -222,15 +222,15 @@ std::string cell_title(const TaskData& t) {
   if (t.p.task_status != "done") s += fmt::format("task {}: {}\n", t.p.task_status, t.p.error);
   if (t.p.planned())
     s += fmt::format("plan ({} command{}): {}\n", t.p.n_commands, t.p.n_commands == 1 ? "" : "s", t.p.words);
-  if (t.p.search_cut())
-    s += fmt::format("never accepted, and the search stopped at {} first: a robust plan may exist\n",
-                     t.p.plan.budget == "max_validated" ? "planner.max_validated candidates" : t.p.plan.budget);
   else
     s += fmt::format("{}: {}{}\n",
                      t.p.budget_exhausted()           ? "unknown, budget exhausted"
                      : t.p.plan_status == "no_plan" ? "proved: no plan within the bounds"
                                                     : "no plan",
                      t.p.plan_status, t.p.plan_detail.empty() ? "" : " – " + t.p.plan_detail);
+  if (t.p.search_cut())
+    s += fmt::format("never accepted, and the search stopped at {} first: a robust plan may exist\n",
+                     t.p.plan.budget == "max_validated" ? "planner.max_validated candidates" : t.p.plan.budget);
   s += fmt::format("{} of {} executions reached the goal{} ({})", t.p.successes, t.p.repetitions,
                    t.p.repetitions ? fmt::format(", 95% {}", pct_interval(t.p.success_ci())) : "", outcome_text(t));
   if (!t.failure_detail.empty()) s += "\nfirst failure: " + t.failure_detail;

@@ -175,6 +175,33 @@ TEST(HtmlReport, MetaJsonDescribesTheResultSet) {
 // Unknown (budget exhausted) and proved-none (no_plan) pairs look different,
 // the summary shows the three measures, planning costs are charted and every
 // two sets are compared on paired executions.
+// A found plan never accepted from a search the candidate cap cut short:
+// the pair is unknown in coverage while its plan fails, and its cell says why.
+TEST(HtmlReport, AnUnacceptedPlanOfACutSearchIsUnknown) {
+  const auto dir = temp_dir("html-report");
+  const std::string path = dir + "/cut.db";
+  {
+    auto s = store::ResultStore::open(path, sample_meta());
+    s.put_environment("script_label", "00000000000000e1", read_file(source_path("tests/data/envs/good/script_label.yaml")));
+    auto ok = sample_task({.environment = "script_label", .start = "s1", .goal = "g1", .successes = 3});
+    auto cut = sample_task({.environment = "script_label", .start = "s2", .goal = "g1", .successes = 0});
+    cut.plan.accepted = false;
+    cut.plan.budget = "max_validated";
+    s.write_tasks({ok, cut});
+  }
+  const auto db = store::ResultStore::open_read_only(path);
+  const auto all = pages(db);
+  const std::string& html = all.at("env-script_label.html");
+  EXPECT_NE(all.at("index.html").find("<b class=\"coverage\">50–100%</b>"), std::string::npos);
+  // Each cell's title is on the page as often (the grid and the failure table):
+  // the cut pair's says why, and both pairs' show their plan ...
+  const auto cut_titles = count(html, "never accepted, and the search stopped at planner.max_validated candidates first");
+  EXPECT_GE(cut_titles, 1u);
+  EXPECT_EQ(count(html, "plan (2 commands): "), 2 * cut_titles);
+  EXPECT_EQ(html.find("no plan: found"), std::string::npos);  // ... and neither calls it none
+  EXPECT_EQ(count(html, "class=\"cell unknown\""), 1u);  // which set the pair needs: unknown, not none
+}
+
 TEST(HtmlReport, UnknownPairsTheThreeMeasuresCostsAndThePairedComparison) {
   const auto dir = temp_dir("html-report");
   const std::string path = dir + "/m.db";
