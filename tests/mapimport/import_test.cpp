@@ -19,11 +19,7 @@ namespace deixis::mapimport {
 namespace {
 
 using test::write_temp_file;
-
-std::string dir() { return test::map_dir(); }
-std::string movingai(const std::string& name, const std::vector<std::string>& rows) { return test::movingai_file(name, rows); }
-std::string error_of(const std::function<void()>& f) { return test::input_error_of(f); }
-geo::Ring rect(double x0, double y0, double x1, double y1) { return test::rect_ring(x0, y0, x1, y1); }
+using namespace test::maps;
 
 // ---- Moving AI
 

@@ -9,23 +9,24 @@
 #include "deixis/geometry/types.hpp"
 #include "support/test_paths.hpp"
 
-namespace deixis::test {
+// The suites take the short names with `using namespace deixis::test::maps;`.
+namespace deixis::test::maps {
 
 // The folder these files go to (one per test binary, removed at exit).
-inline std::string map_dir() {
+inline std::string dir() {
   static const std::string d = temp_dir("mapimport");
   return d;
 }
 
-// A `type octile` Moving AI map of `rows` (top row first), written as map_dir()/name.
-inline std::string movingai_file(const std::string& name, const std::vector<std::string>& rows) {
+// A `type octile` Moving AI map of `rows` (top row first), written as dir()/name.
+inline std::string movingai(const std::string& name, const std::vector<std::string>& rows) {
   std::string s = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth " + std::to_string(rows[0].size()) + "\nmap\n";
   for (const auto& r : rows) s += r + "\n";
-  return write_temp_file(map_dir(), name, s);
+  return write_temp_file(dir(), name, s);
 }
 
 // What f throws as an InputError, or "(no error)".
-inline std::string input_error_of(const std::function<void()>& f) {
+inline std::string error_of(const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
@@ -34,6 +35,6 @@ inline std::string input_error_of(const std::function<void()>& f) {
   return "(no error)";
 }
 
-inline geo::Ring rect_ring(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+inline geo::Ring rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
 
-}  // namespace deixis::test
+}  // namespace deixis::test::maps
