@@ -215,7 +215,7 @@ std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
     if (p.covered()) ++r.successful_pairs;
     if (p.plan_status == "no_plan") ++r.no_plan_pairs;
     if (p.budget_exhausted()) ++r.budget_exhausted_pairs;
-    if (p.coverage_unknown() && p.planned()) ++r.search_cut_pairs;
+    if (p.search_cut() && !p.covered()) ++r.search_cut_pairs;
     if (p.plan_status == "unreachable") ++r.unreachable_pairs;
     if (p.plan_status == "no_visible_landmark") ++r.no_visible_landmark_pairs;
     if (p.plan_status == "error" || p.plan_status == "crashed" || p.task_status != "done") ++r.failed_pairs;

@@ -17,12 +17,7 @@ namespace {
 using test::sample_meta;
 using test::sample_task;
 using test::TaskSpec;
-
-store::ResultStore store_with(const std::string& dir, const std::vector<store::TaskRecord>& tasks) {
-  auto s = store::ResultStore::open(dir + "/r.db", sample_meta());
-  s.write_tasks(tasks);
-  return s;
-}
+using test::store_with;
 
 TEST(CommandsText, PlanJsonBecomesPrimitiveColonLandmark) {
   EXPECT_EQ(commands_text(R"([{"primitive":"approach","landmark":"tv"},{"primitive":"pass_left","landmark":"sofa"}])"),

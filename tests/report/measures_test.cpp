@@ -59,11 +59,7 @@ TEST(Measures, CountsExistenceCoverageRangeAndPlanSuccess) {
   t.push_back(sample_task({.start = "p6", .plan_status = "unreachable", .successes = 0}));
   t.push_back(sample_task({.start = "p7", .plan_status = "no_visible_landmark", .successes = 0}));
   t.push_back(sample_task({.start = "p1", .set = "approach_only", .repetitions = 3, .successes = 2}));
-  {
-    auto s = store::ResultStore::open(dir + "/r.db", sample_meta());
-    s.write_tasks(t);
-  }
-  const auto s = store::ResultStore::open_read_only(dir + "/r.db");
+  const auto s = test::store_with(dir, t);
   const auto rows = coverage_rows(s);
   ASSERT_EQ(rows.size(), 2u);
   const auto& a = rows[0];
@@ -140,11 +136,7 @@ TEST(Measures, UnacceptedPlanOfACutSearchIsUnknown) {
   t.push_back(task("p3", 0, false, "max_plan_steps")); // fails; the step budget stopped it: unknown
   t.push_back(task("p4", 1, false, ""));               // fails; the search was exhausted: known
   t.push_back(task("p5", 3, false, "max_validated"));  // cut, but its plan works: covered
-  {
-    auto s = store::ResultStore::open(dir + "/r.db", sample_meta());
-    s.write_tasks(t);
-  }
-  const auto s = store::ResultStore::open_read_only(dir + "/r.db");
+  const auto s = test::store_with(dir, t);
   const auto rows = coverage_rows(s);
   ASSERT_EQ(rows.size(), 1u);
   const auto& r = rows[0];

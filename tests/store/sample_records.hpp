@@ -95,4 +95,11 @@ inline store::TaskRecord sample_task(const TaskSpec& s) {
 
 inline store::TaskRecord sample_task() { return sample_task(TaskSpec{}); }
 
+// DIR/r.db holding `tasks` (sample_meta), open.
+inline store::ResultStore store_with(const std::string& dir, const std::vector<store::TaskRecord>& tasks) {
+  auto s = store::ResultStore::open(dir + "/r.db", sample_meta());
+  s.write_tasks(tasks);
+  return s;
+}
+
 }  // namespace deixis::test
