@@ -111,7 +111,9 @@
       encoding: {
         y: { field: 'env', type: 'nominal', title: null, sort: DATA.environments },
         x: { field: 'pairs', type: 'quantitative', aggregate: 'sum', title: 'start-goal pairs (count)', axis: { tickMinStep: 1, format: 'd' } },
-        color: { field: 'first_set', type: 'nominal', scale: { domain: domain, range: range }, title: 'first covering set', sort: domain },
+        // labelLimit: the longest class name whole (Vega-Lite cuts labels at 160 px).
+        color: { field: 'first_set', type: 'nominal', scale: { domain: domain, range: range }, title: 'first covering set', sort: domain,
+                 legend: { labelLimit: 260 } },
         order: { field: 'order', type: 'quantitative' },
         tooltip: [{ field: 'env' }, { field: 'first_set', title: 'first covering set' }, { field: 'pairs', aggregate: 'sum', title: 'pairs' }],
       },
