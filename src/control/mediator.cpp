@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "deixis/common/angles.hpp"
 
@@ -179,6 +180,30 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
   if (in.stop_range > 0.02) v = std::max(v, std::min(m.min_speed, m.speed_gain * std::max(0.0, room)));
   out.speed = std::max(0.0, v);
   return out;
+}
+
+// Every reading r enters mediate() through a threshold test or a saturating
+// speed law, and every threshold is at most T0 below: clear()'s block_at plus
+// the hysteresis, the body's room to move off, side_distance, and the free
+// distances ahead at which the speed law and the creep reach their caps. A
+// corridor counts an echo as r cos d where r sin d < hw, so an echo at
+// sqrt(T0^2 + hw^2) or beyond counts T0 or more there; the echo sectors
+// compare a neighbour against r + eps, which decides the same for any
+// neighbour reading past that range plus eps. So readings past the result
+// can change only values that are compared against thresholds they already
+// clear. The 0.05 m covers the rounding of those comparisons many times over.
+double sonar_range_needed(const robot::RobotProfile& p, double speed_limit) {
+  const auto& m = p.mediator;
+  if (!(m.speed_gain >= 0) || !(speed_limit >= 0)) return std::numeric_limits<double>::infinity();
+  double t0 = std::max({m.safety_distance + std::max(0.0, m.lookahead) * speed_limit + 0.2, p.radius + 0.1,
+                        m.side_distance, 0.0});
+  if (m.speed_gain > 0)
+    t0 = std::max({t0, p.radius + p.max_speed / m.speed_gain, p.radius + 0.1 + m.min_speed / m.speed_gain});
+  t0 += 0.05;
+  if (!m.corridor) return t0;
+  const double hw = std::max(p.radius + m.corridor_margin, p.radius + 0.02);
+  const double eps = 3 * p.sonar.noise + 0.01;  // as echo_sectors
+  return std::sqrt(t0 * t0 + hw * hw) + eps + 0.05;
 }
 
 }  // namespace deixis::control

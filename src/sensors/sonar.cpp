@@ -184,9 +184,9 @@ constexpr int kChunk = 64;  // walls per pass of the vectorised first phase
 }  // namespace
 
 void SonarRing::add_walls(const double* wax, const double* way, const double* wbx, const double* wby, int n, double x,
-                          double y, double c, double s, double* bin2) const {
+                          double y, double c, double s, double range2, double* bin2) const {
   const int nb = static_cast<int>(edge_ux_.size());
-  const double R2 = cfg_.max_range * cfg_.max_range;
+  const double R2 = range2;
   // Phase 1, straight-line code over arrays (the compiler vectorises it): each
   // wall in the robot frame, ordered counter-clockwise as seen from the robot,
   // and its nearest point (parameter tf on the line; near2 clamped to the wall).
@@ -273,17 +273,21 @@ void SonarRing::scan_exact(const geo::WallIndex& walls, double x, double y, doub
   walls.for_each_in_box({x - R, y - R, x + R, y + R}, [&](const geo::Segment& w) {
     ax[n] = w.ax, ay[n] = w.ay, bx[n] = w.bx, by[n] = w.by;
     if (++n == kChunk) {
-      add_walls(ax, ay, bx, by, n, x, y, c, s, bin2.data());
+      add_walls(ax, ay, bx, by, n, x, y, c, s, R2, bin2.data());
       n = 0;
     }
   });
-  add_walls(ax, ay, bx, by, n, x, y, c, s, bin2.data());
+  add_walls(ax, ay, bx, by, n, x, y, c, s, R2, bin2.data());
   finish(bin2.data(), out);
 }
 
 void SonarRing::scan(const geo::WallIndex& walls, geo::LocalWalls& near, double x, double y, double heading,
-                     SonarScan& out) const {
-  if (cfg_.model != robot::SonarModel::exact || !near.cover(walls, x, y, cfg_.max_range, kLocalMargin))
+                     SonarScan& out, double within) const {
+  // Only walls nearer than `range` count; the bins start at max_range, so a
+  // sensor nothing nearer echoes in reads as it would with every wall taken
+  // or farther (a wall in range gives all of its bins, near or not).
+  const double range = std::min(within, cfg_.max_range);
+  if (cfg_.model != robot::SonarModel::exact || !near.cover(walls, x, y, range, kLocalMargin))
     return scan(walls, x, y, heading, out);
   const int nb = static_cast<int>(edge_ux_.size());
   const double R2 = cfg_.max_range * cfg_.max_range;
@@ -292,7 +296,7 @@ void SonarRing::scan(const geo::WallIndex& walls, geo::LocalWalls& near, double 
   const double c = std::cos(heading), s = std::sin(heading);
   for (int o = 0; o < near.size(); o += kChunk)
     add_walls(near.ax() + o, near.ay() + o, near.bx() + o, near.by() + o, std::min(kChunk, near.size() - o), x, y, c,
-              s, bin2.data());
+              s, range * range, bin2.data());
   finish(bin2.data(), out);
 }
 

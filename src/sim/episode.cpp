@@ -36,7 +36,14 @@ RobotState start_state(const world::Start& s) {
 
 Simulator::Simulator(const world::World& w, const robot::RobotProfile& p, const primitives::Catalog& c,
                      Sensing sensing)
-    : world_(w), profile_(p), catalog_(c), ring_(p.sonar), sensing_(sensing), focal_px_(sensors::focal_px(p.camera)) {}
+    : world_(w),
+      profile_(p),
+      catalog_(c),
+      ring_(p.sonar),
+      sensing_(sensing),
+      focal_px_(sensors::focal_px(p.camera)),
+      speed_limit_(std::max(p.max_speed, p.mediator.min_speed)),
+      mediator_range_(control::sonar_range_needed(p, speed_limit_)) {}
 
 void Simulator::check(const Command& c) const {
   const auto* e = catalog_.find(c.primitive);
@@ -137,6 +144,11 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
   // substeps (a fixed 64 once silently dropped sub-steps past 63).
   std::vector<double> sub_x(nsub + 1), sub_y(nsub + 1);
   const bool coupled = P.tracker.servo_coupling != 0;
+  // Without sonar noise only the mediator reads the scan (the trace records
+  // its nearest reading), so it need not reach past what the mediator can
+  // tell apart: the same choices for a third of the walls in a room.
+  const bool short_scan = sensing_ == Sensing::indexed && !trace && (!rng || P.sonar.noise <= 0) &&
+                          mediator_range_ < ring_.config().max_range;
   double v_des = 0;
   // The base joint and the translation over sub-step k toward heading `want`.
   auto substep_base = [&](RobotState& st, double want, int k) {
@@ -176,7 +188,10 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
     const CameraSet cams = camera_poses(P, s);
     const auto obs_l = look(*this, ls, cams.left, s.time, rng);
     const auto obs_r = look(*this, ls, cams.right, s.time, rng);
-    if (sensing_ == Sensing::indexed) ring_.scan(walls, near_walls, s.x, s.y, s.heading, scan);
+    // (Above speed_limit_ the range would not hold: then the whole scan.)
+    const bool short_now = short_scan && s.speed <= speed_limit_;
+    if (sensing_ != Sensing::brute_force)
+      ring_.scan(walls, near_walls, s.x, s.y, s.heading, scan, short_now ? mediator_range_ : ring_.config().max_range);
     else ring_.scan_reference(walls.walls(), s.x, s.y, s.heading, scan);
     if (rng) ring_.add_noise(scan, *rng);
 
@@ -209,7 +224,11 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
       mi.speed_cap = g.speed_cap;
       mi.prefer_side = prefer_side;
       mi.speed = s.speed;
-      const auto mo = control::mediate(P, ring_, scan, mi);
+      auto mo = control::mediate(P, ring_, scan, mi);
+      if (mo.blocked && short_now) {  // boxed in: the most open direction reads every range
+        ring_.scan(walls, s.x, s.y, s.heading, scan);
+        mo = control::mediate(P, ring_, scan, mi);
+      }
       steer = mo.steer;
       v_des = mo.speed;
       blocked = mo.blocked;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "deixis/common/angles.hpp"
+#include "deixis/common/rng.hpp"
 #include "deixis/control/mediator.hpp"
 
 namespace deixis::control {
@@ -225,6 +226,100 @@ TEST(MediatorCorridor, ClosingSpeedHeldToTheCamerasVergence) {
   EXPECT_LE(v, 0.3 * f.p.camera_left.max_velocity * (r * r + hb * hb) / hb + 1e-9);
   f.p.mediator.vergence_fraction = 0;
   EXPECT_GT(mediate(f.p, f.ring, pattern({}), in).speed, v);
+}
+
+
+// sonar_range_needed: readings past it may be anything from it to max_range
+// (a shorter scan's), and the mediator chooses the same bit for bit unless
+// it is boxed in. Random scans and inputs, on profiles that move every
+// threshold the bound is made of.
+struct RangeCase {
+  std::string name;
+  robot::RobotProfile p;
+};
+std::vector<RangeCase> range_cases() {
+  std::vector<RangeCase> out;
+  out.push_back({"crisman1993", robot::crisman1993()});
+  out.push_back({"cone_rule", cone_rule_profile()});
+  auto slow = robot::crisman1993();
+  slow.max_speed = 1.0;
+  slow.mediator.speed_gain = 2.0;
+  out.push_back({"slow_steep", slow});
+  auto wide = robot::crisman1993();
+  wide.mediator.corridor_margin = 0.4;
+  wide.mediator.safety_distance = 1.8;
+  wide.mediator.lookahead = 1.0;
+  wide.sonar.noise = 0.08;
+  out.push_back({"wide_corridor", wide});
+  auto creep = robot::crisman1993();
+  creep.mediator.min_speed = 0.8;
+  creep.mediator.speed_gain = 0.4;
+  creep.max_speed = 1.0;
+  out.push_back({"creep", creep});
+  return out;
+}
+sensors::SonarScan random_scan(Rng& rng, double max_range, double focus) {
+  sensors::SonarScan s;
+  s.count = 24;
+  for (int i = 0; i < 24; ++i) {
+    const double u = rng.uniform();
+    s.range[i] = u < 0.3 ? max_range : u < 0.7 ? 0.05 + rng.uniform() * (focus - 0.05) : 0.05 + rng.uniform() * (max_range - 0.05);
+  }
+  return s;
+}
+// Readings at `from` or beyond replaced as a scan taking only the walls nearer than `from` may read them.
+sensors::SonarScan beyond(const sensors::SonarScan& s, double from, double max_range, Rng& rng) {
+  sensors::SonarScan t = s;
+  for (int i = 0; i < t.count; ++i)
+    if (t.range[i] >= from) t.range[i] = rng.uniform() < 0.5 ? max_range : from + rng.uniform() * (max_range - from);
+  return t;
+}
+MediatorInput random_input(Rng& rng, double speed_limit) {
+  MediatorInput in;
+  in.goal_bearing = (2 * rng.uniform() - 1) * kPi;
+  in.target_range = rng.uniform() < 0.3 ? 1e9 : 0.3 + rng.uniform() * 15;
+  in.stop_range = rng.uniform() * 10;
+  in.speed_cap = rng.uniform() < 0.5 ? 1e9 : rng.uniform() * 3;
+  in.prefer_side = static_cast<int>(rng.uniform() * 3) - 1;
+  in.speed = rng.uniform() < 0.1 ? speed_limit : rng.uniform() * speed_limit;
+  return in;
+}
+bool same(const MediatorOutput& a, const MediatorOutput& b) {
+  return a.steer == b.steer && a.speed == b.speed && a.step == b.step && a.blocked == b.blocked;
+}
+
+TEST(MediatorRange, ReadingsPastTheNeededRangeDoNotChangeTheChoice) {
+  for (const auto& c : range_cases()) {
+    SCOPED_TRACE(c.name);
+    const sensors::SonarRing ring(c.p.sonar);
+    const double vmax = std::max(c.p.max_speed, c.p.mediator.min_speed);
+    const double T = sonar_range_needed(c.p, vmax), R = c.p.sonar.max_range;
+    ASSERT_LT(T, R);  // every case here has a range to save
+    Rng rng(7);
+    int compared = 0, changed_at_half = 0;
+    for (int k = 0; k < 20000; ++k) {
+      const auto full = random_scan(rng, R, T + 0.5);
+      const auto in = random_input(rng, vmax);
+      const auto a = mediate(c.p, ring, full, in);
+      const auto b = mediate(c.p, ring, beyond(full, T, R, rng), in);
+      EXPECT_EQ(a.blocked, b.blocked);
+      if (a.blocked) continue;
+      ++compared;
+      ASSERT_TRUE(same(a, b)) << "case " << k << ": steer " << a.steer << " vs " << b.steer << ", speed " << a.speed
+                              << " vs " << b.speed;
+      changed_at_half += !same(a, mediate(c.p, ring, beyond(full, T / 2, R, rng), in));
+    }
+    EXPECT_GT(compared, 10000);
+    // The samples reach the readings that matter: a range half as far changes choices.
+    EXPECT_GT(changed_at_half, 100);
+  }
+}
+
+TEST(MediatorRange, NoRangeWhenTheSpeedLawNeverSaturates) {
+  auto p = robot::crisman1993();
+  EXPECT_LT(sonar_range_needed(p, p.max_speed), p.sonar.max_range);
+  p.mediator.speed_gain = 1e-3;  // 3 m/s only 3 km ahead: every reading changes the speed
+  EXPECT_GE(sonar_range_needed(p, p.max_speed), p.sonar.max_range);
 }
 
 }  // namespace

@@ -323,6 +323,47 @@ TEST(Sonar, ScanFromLocalWallsEqualsIndexScanExactly) {
     }
 }
 
+// A scan taking only the walls nearer than `within` (the mediator's form):
+// every reading nearer than that is the full scan's bit for bit, every other
+// at least `within`, whatever the ring, along random walks.
+TEST(Sonar, ShortScanKeepsEveryReadingNearerThanItsRange) {
+  Rng rng(13);
+  std::vector<geo::Segment> walls;
+  for (int k = 0; k < 400; ++k) {
+    const double x = rng.uniform() * 40, y = rng.uniform() * 40;
+    const double a = rng.uniform() * 2 * kPi, l = 0.05 + rng.uniform() * (k % 10 == 0 ? 12 : 1.5);
+    walls.push_back({x, y, x + l * std::cos(a), y + l * std::sin(a)});
+  }
+  const geo::WallIndex index(walls);
+  int beyond = 0;  // readings the short scan left out
+  for (const auto& [count, cone] : std::vector<std::pair<int, double>>{{24, 30}, {16, 40}, {7, 170}})
+    for (const double within : {0.8, 2.0, 3.44, 5.9}) {
+      const SonarRing ring(config(count, cone));
+      geo::LocalWalls near, near_short;
+      double x = 20, y = 20, heading = 0;
+      int short_readings = 0;
+      for (int k = 0; k < 300; ++k) {
+        x = std::clamp(x + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
+        y = std::clamp(y + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
+        heading += rng.uniform() * 0.4 - 0.2;
+        SonarScan a, b;
+        ring.scan(index, near, x, y, heading, a);
+        ring.scan(index, near_short, x, y, heading, b, within);
+        for (int i = 0; i < a.count; ++i) {
+          if (a.range[i] < within) {
+            ASSERT_EQ(a.range[i], b.range[i]) << count << "x" << cone << " within " << within << " sensor " << i;
+            ++short_readings;
+          } else {
+            ASSERT_GE(b.range[i], within) << count << "x" << cone << " within " << within << " sensor " << i;
+            beyond += b.range[i] != a.range[i];
+          }
+        }
+      }
+      EXPECT_GT(short_readings, 100);
+    }
+  EXPECT_GT(beyond, 1000);
+}
+
 TEST(Sonar, NoiseStatisticsAndDeterminism) {
   robot::Sonar cfg = config();
   cfg.noise = 0.02;

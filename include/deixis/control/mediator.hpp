@@ -28,4 +28,12 @@ struct MediatorOutput {
 MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& ring, const sensors::SonarScan& scan,
                        const MediatorInput& in);
 
+// m: a range beyond which no reading changes mediate()'s output, for inputs
+// with in.speed <= speed_limit (m/s), unless that output is `blocked` (the
+// boxed-in turn takes the most open direction, which reads every range).
+// Two scans that agree on every reading nearer than it (and read at least it
+// elsewhere) give the same output. Infinity when the profile admits no such
+// range.
+double sonar_range_needed(const robot::RobotProfile& p, double speed_limit);
+
 }  // namespace deixis::control

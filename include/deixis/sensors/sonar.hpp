@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "deixis/common/rng.hpp"
@@ -38,8 +39,11 @@ class SonarRing {
   void scan(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
   // The same readings, from `near` (refreshed from `walls` as the robot
   // moves): the per-step form, which skips the grid query on most steps.
-  void scan(const geo::WallIndex& walls, geo::LocalWalls& near, double x, double y, double heading,
-            SonarScan& out) const;
+  // With `within` (m) below max_range only the walls nearer than it are
+  // taken: every reading nearer than `within` is the same bit for bit, and
+  // every other reads `within` or more (max_range when nothing echoes).
+  void scan(const geo::WallIndex& walls, geo::LocalWalls& near, double x, double y, double heading, SonarScan& out,
+            double within = std::numeric_limits<double>::infinity()) const;
   // m the robot may move between refreshes of the walls near it (a refresh
   // takes the walls within max_range + this).
   static constexpr double kLocalMargin = 1.0;
@@ -61,8 +65,9 @@ class SonarRing {
   void scan_exact(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
   void scan_corners(const geo::WallIndex& walls, double x, double y, double heading, SonarScan& out) const;
   // n walls (world frame) into the per-bin nearest distances, robot at (x, y), heading cos c, sin s.
+  // Walls whose nearest point is range2 (m^2) or farther are left out.
   void add_walls(const double* ax, const double* ay, const double* bx, const double* by, int n, double x, double y,
-                 double c, double s, double* bin2) const;
+                 double c, double s, double range2, double* bin2) const;
   // Bin holding direction (px, py) of the robot frame (not the zero vector).
   int bin_of(double px, double py) const;
   // The same for a direction in a cell beside an edge (bin_fast_ says kNearEdge).

@@ -84,9 +84,13 @@ struct EpisodeResult {
   std::vector<world::Vec2> command_starts;
 };
 
-// How the simulator's sonar ring reads the walls. brute_force is the
-// reference for benchmarks and tests: every wall against every cone.
-enum class Sensing { indexed, brute_force };
+// How the simulator's sonar ring reads the walls. indexed: from the wall
+// index, and in runs without sonar noise only out to the range the mediator
+// can tell apart (control::sonar_range_needed), with the same results.
+// indexed_full: every reading to max_range (the reference that shows those
+// results are the same). brute_force: every wall against every cone
+// (benchmarks and tests).
+enum class Sensing { indexed, indexed_full, brute_force };
 
 class Simulator {
  public:
@@ -120,6 +124,8 @@ class Simulator {
   sensors::SonarRing ring_;
   Sensing sensing_;
   double focal_px_;
+  double speed_limit_;     // m/s: the fastest the mediator ever asks for
+  double mediator_range_;  // m: readings past it do not change the mediator's choice at up to speed_limit_
 };
 
 }  // namespace deixis::sim
