@@ -9,12 +9,18 @@
 namespace deixis::control {
 
 namespace {
+// Sensor first + k of a ring of n, for first and k in [0, n): one compare
+// instead of an integer division in the loops over a direction's sensors.
+int ring_index(int first, int k, int n) {
+  const int i = first + k;
+  return i < n ? i : i - n;
+}
 // Readings of the sensors whose axes lie within `half` of direction a.
 double min_reading_near(const sensors::SonarRing& ring, const sensors::SonarScan& scan, double a, double half) {
   double m = ring.config().max_range;
   int first, n;
   ring.sensors_within(a, half, first, n);
-  for (int k = 0; k < n; ++k) m = std::min(m, scan.range[(first + k) % scan.count]);
+  for (int k = 0; k < n; ++k) m = std::min(m, scan.range[ring_index(first, k, scan.count)]);
   return m;
 }
 // Where the nearest echo of each sensor can lie: its cone, or the part a
@@ -33,8 +39,8 @@ void echo_sectors(const sensors::SonarRing& ring, const sensors::SonarScan& scan
     const double a = ring.sensor_angle(i);
     double lo = a - half, hi = a + half;
     if (N >= 3 && sp <= 2 * half) {
-      if (scan.range[(i + 1) % N] > r + eps) hi = std::max(lo, a + sp - half);
-      if (scan.range[(i + N - 1) % N] > r + eps) lo = std::min(hi, a - sp + half);
+      if (scan.range[ring_index(i, 1, N)] > r + eps) hi = std::max(lo, a + sp - half);
+      if (scan.range[ring_index(i, N - 1, N)] > r + eps) lo = std::min(hi, a - sp + half);
     }
     out[i] = {lo, hi, r};
   }
@@ -72,7 +78,7 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
     if (wide > 0) ring.sensors_within(a, wide, first, n);
     else ring.sensors_covering(a, first, n);
     for (int k = 0; k < n; ++k) {
-      const Sector& e = sec[(first + k) % scan.count];
+      const Sector& e = sec[ring_index(first, k, scan.count)];
       if (e.r >= ring.config().max_range) continue;
       const double d = arc_distance(a, e.lo, e.hi);
       if (d >= kPi / 2) continue;
@@ -107,7 +113,7 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
     int first, n;
     ring.sensors_covering(a, first, n);
     for (int k = 0; k < n; ++k)
-      if (scan.range[(first + k) % scan.count] < block_at) return false;
+      if (scan.range[ring_index(first, k, scan.count)] < block_at) return false;
     // Room for the body: nothing very close on either side of the direction.
     return min_reading_near(ring, scan, a, kPi / 4) >= std::min(m.side_distance, in.target_range - 0.1);
   };
@@ -143,7 +149,7 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
     int first, n;
     ring.sensors_covering(a, first, n);
     double r = ring.config().max_range;
-    for (int k = 0; k < n; ++k) r = std::min(r, scan.range[(first + k) % scan.count]);
+    for (int k = 0; k < n; ++k) r = std::min(r, scan.range[ring_index(first, k, scan.count)]);
     return r;
   };
   const double ahead = m.corridor ? std::min(corridor_free(out.steer, 0, half_w), corridor_free(0.0, kPi / 2, body_w))
