@@ -75,12 +75,13 @@ double time_per_unit(const BenchOptions& opt, F&& body) {
 struct StepWorkload {
   const sim::Simulator& sim;
   std::vector<std::pair<sim::RobotState, sim::Command>> runs;
+  bool noise = true;  // false: the planner's noise-free edges
   double operator()() const {
     std::uint64_t steps = 0;
     for (const auto& [s0, c] : runs) {
       sim::RobotState s = s0;
       Rng rng(11);
-      steps += sim.run_command(s, c, &rng, nullptr, 0, 600).steps;
+      steps += sim.run_command(s, c, noise ? &rng : nullptr, nullptr, 0, 600).steps;
     }
     return static_cast<double>(steps);
   }
@@ -214,6 +215,8 @@ BenchResult run_bench(const BenchOptions& opt) {
     const world::World w(env);
     const sim::Simulator sim(w, robot, catalog);
     out.values["step_ns_office"] = time_per_unit(opt, StepWorkload{sim, approach_runs(sim, 16)});
+    // The same runs without noise, as the planner simulates its edges (the sonar read only as far as the mediator needs).
+    out.values["step_ns_office_nominal"] = time_per_unit(opt, StepWorkload{sim, approach_runs(sim, 16), false});
   }
 
   // Planning against execution on a fixed catalog sweep, one thread, caches

@@ -49,8 +49,8 @@ TEST(RunBench, MeasuresEveryFigureOnASmallParallelSweep) {
   const auto r = run_bench(opt);
   for (const char* k : {"step_ns_100", "step_ns_10000", "naive_step_ns_10000", "sonar_ns_100", "sonar_ns_10000",
                         "los_ns_100", "los_ns_10000", "steps_per_s_catalog", "parallel_t1_s", "parallel_t2_s",
-                        "parallel_efficiency_2", "parallel_busy_2", "step_ns_office", "plan_steps_per_task_catalog",
-                        "exec_steps_per_task_catalog", "plan_over_exec_steps_catalog", "plan_wall_s_catalog"}) {
+                        "parallel_efficiency_2", "parallel_busy_2", "step_ns_office", "step_ns_office_nominal",
+                        "plan_steps_per_task_catalog", "exec_steps_per_task_catalog", "plan_over_exec_steps_catalog", "plan_wall_s_catalog"}) {
     ASSERT_TRUE(r.values.count(k)) << k;
     EXPECT_TRUE(std::isfinite(r.values.at(k)) && r.values.at(k) > 0) << k << " = " << r.values.at(k);
   }
