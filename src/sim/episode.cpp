@@ -188,12 +188,15 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
     const CameraSet cams = camera_poses(P, s);
     const auto obs_l = look(*this, ls, cams.left, s.time, rng);
     const auto obs_r = look(*this, ls, cams.right, s.time, rng);
-    // (Above speed_limit_ the range would not hold: then the whole scan.)
+    // The short scan waits for the mediator (a braking or turning step does
+    // not read the sonar). Above speed_limit_ its range would not hold: then
+    // the whole scan, here.
     const bool short_now = short_scan && s.speed <= speed_limit_;
-    if (sensing_ != Sensing::brute_force)
-      ring_.scan(walls, near_walls, s.x, s.y, s.heading, scan, short_now ? mediator_range_ : ring_.config().max_range);
-    else ring_.scan_reference(walls.walls(), s.x, s.y, s.heading, scan);
-    if (rng) ring_.add_noise(scan, *rng);
+    if (!short_now) {
+      if (sensing_ != Sensing::brute_force) ring_.scan(walls, near_walls, s.x, s.y, s.heading, scan);
+      else ring_.scan_reference(walls.walls(), s.x, s.y, s.heading, scan);
+      if (rng) ring_.add_noise(scan, *rng);
+    }
 
     // --- track
     const control::HeadAngles now{s.cam_left.angle, s.cam_right.angle, s.head.angle};
@@ -224,6 +227,7 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
       mi.speed_cap = g.speed_cap;
       mi.prefer_side = prefer_side;
       mi.speed = s.speed;
+      if (short_now) ring_.scan(walls, near_walls, s.x, s.y, s.heading, scan, mediator_range_);
       auto mo = control::mediate(P, ring_, scan, mi);
       if (mo.blocked && short_now) {  // boxed in: the most open direction reads every range
         ring_.scan(walls, s.x, s.y, s.heading, scan);
