@@ -355,7 +355,9 @@ std::string environment_html(const ReportModel& m, const PageIndex& pg) {
        "successes/executions; <span class=\"cell-key unreachable\">n/r</span> the goal is unreachable for the robot, "
        "<span class=\"cell-key noplan\">no plan</span> proved: no command sequence within the planner's bounds "
        "reaches the goal, <span class=\"cell-key budget\">unknown</span> not known: the planning budget ran out "
-       "before a plan was found or proved impossible. Hover a cell "
+       "before a plan was found or proved impossible, <span class=\"cell-key cut\">2/10 ?</span> its plan reached "
+       "the goal in half the runs or fewer and was never accepted, and the search stopped (at planner.max_validated candidates or a budget) "
+       "before one was: whether a robust plan exists is not known either. Hover a cell "
        "for the plan in words; click it to draw the executed paths of that pair (every set, in the set's colour) "
        "on the map.</p>\n";
   h += "<p class=\"legend\">Map: <span class=\"lg boundary\"></span>walls <span class=\"lg obstacle\"></span>obstacles "
@@ -412,6 +414,11 @@ std::string environment_html(const ReportModel& m, const PageIndex& pg) {
               const double r = t.p.repetitions ? double(t.p.successes) / t.p.repetitions : 0.0;
               style = fmt::format(" style=\"background:{}\"", rate_colour(r));
               text = fmt::format("{}/{}", t.p.successes, t.p.repetitions);
+              // Its plan fails, and the search stopped before it accepted one: unknown, not uncovered.
+              if (t.p.coverage_unknown()) {
+                cls += " cut";
+                text += " ?";
+              }
             }
             h += fmt::format("<td class=\"{}\"{} data-task=\"{}\" title=\"{}\" tabindex=\"0\">{}</td>", cls, style,
                              ti->second, html_escape(cell_title(t)), html_escape(text));

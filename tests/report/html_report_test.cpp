@@ -200,6 +200,10 @@ TEST(HtmlReport, AnUnacceptedPlanOfACutSearchIsUnknown) {
   EXPECT_EQ(count(html, "plan (2 commands): "), 2 * cut_titles);
   EXPECT_EQ(html.find("no plan: found"), std::string::npos);  // ... and neither calls it none
   EXPECT_EQ(count(html, "class=\"cell unknown\""), 1u);  // which set the pair needs: unknown, not none
+  // Its cell in the start x goal matrix is marked unknown too; the covered pair's is not.
+  EXPECT_EQ(count(html, "class=\"cell cut\""), 1u);
+  EXPECT_NE(html.find(">0/3 ?</td>"), std::string::npos);
+  EXPECT_NE(html.find(">3/3</td>"), std::string::npos);
 }
 
 TEST(HtmlReport, UnknownPairsTheThreeMeasuresCostsAndThePairedComparison) {
