@@ -1,12 +1,14 @@
 // Noise-free runs read the sonar only out to the range the mediator can tell
 // apart (control::sonar_range_needed). That is a speed-up, not a model: every
 // command must end exactly as with the whole scan (Sensing::indexed_full), in
-// the bundled rooms, for the primitives the planner issues, chained the way
-// its searches chain them, and with the cone rule as well as the corridor.
+// the bundled rooms and in generated and imported maps, for the primitives
+// the planner issues, chained the way its searches chain them, and with the
+// cone rule as well as the corridor.
 #include <gtest/gtest.h>
 
 #include <bit>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "deixis/sensors/camera.hpp"
@@ -76,9 +78,38 @@ TEST(ShortScan, SameRunsAsTheWholeScanInTheBundledRooms) {
                           "environments/u_trap.yaml", "environments/snell_third_floor.yaml"}) {
     SCOPED_TRACE(env);
     const Scenario sc(env);
-    const auto n = compare_runs(sc, 12);
+    const auto n = compare_runs(sc, 20);
     EXPECT_GT(n.commands, 10);
     EXPECT_GT(n.reached, 0);
+  }
+}
+
+// Rooms nobody drew: one of each generated family, and two maps through the
+// importers (Moving AI and ROS), written and read by the real binary.
+TEST(ShortScan, SameRunsInGeneratedAndImportedMaps) {
+  const auto dir = test::temp_dir("short-scan");
+  std::vector<std::string> files;
+  for (const char* family : {"office", "home", "maze", "warehouse", "rocks"}) {
+    const auto r = test::run_deixis({"generate", family, "--seed", "41", "-o", dir + "/" + family});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    files.push_back(dir + "/" + family + "/" + family + "_41.yaml");
+  }
+  for (const auto& [format, family, map] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"movingai", "maze", "maze_42.map"}, {"ros", "home", "home_42.yaml"}}) {
+    const auto out = dir + "/" + format;
+    auto r = test::run_deixis({"generate", family, "--seed", "42", "--format", format, "-o", out});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> args{"import", format, out + "/" + map, "-o", out + "/imported.yaml"};
+    if (format == "ros") args.insert(args.end(), {"--starts", "4"});
+    r = test::run_deixis(args);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    files.push_back(out + "/imported.yaml");
+  }
+  for (const auto& f : files) {
+    SCOPED_TRACE(f);
+    const Scenario sc(f);
+    const auto n = compare_runs(sc, 20);
+    EXPECT_GT(n.steps, 500);
   }
 }
 
