@@ -56,6 +56,8 @@ double arc_distance(double a, double lo, double hi) {
 // corridor test of echoes, the search for a clear direction nearest the
 // goal's with its hysteresis, then the speed limits: free distance, braking,
 // vergence, turning), each a short commented block over the same scan.
+// sonar_range_needed (below) bounds every threshold a reading meets here: a
+// new rule or constant must be counted there too (MediatorRange tests it).
 MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& ring, const sensors::SonarScan& scan,
                        const MediatorInput& in) {
   const auto& m = p.mediator;
