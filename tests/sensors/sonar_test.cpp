@@ -288,17 +288,29 @@ TEST(Sonar, ExactMatchesBruteForceReference) {
   }
 }
 
-// The per-step scan reads the walls near the robot from a LocalWalls set
-// refreshed as it moves; it must give the index scan's readings bit for bit
-// (same walls, same arithmetic), for every ring layout and both models.
-TEST(Sonar, ScanFromLocalWallsEqualsIndexScanExactly) {
-  Rng rng(12);
+// 400 walls over a 40 m square, up to 1.5 m long, every tenth up to 12 m.
+std::vector<geo::Segment> scattered_walls(Rng& rng) {
   std::vector<geo::Segment> walls;
   for (int k = 0; k < 400; ++k) {
     const double x = rng.uniform() * 40, y = rng.uniform() * 40;
     const double a = rng.uniform() * 2 * kPi, l = 0.05 + rng.uniform() * (k % 10 == 0 ? 12 : 1.5);
     walls.push_back({x, y, x + l * std::cos(a), y + l * std::sin(a)});
   }
+  return walls;
+}
+// One step of a random walk over that square: up to 0.3 m and 0.2 rad.
+void walk(Rng& rng, double& x, double& y, double& heading) {
+  x = std::clamp(x + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
+  y = std::clamp(y + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
+  heading += rng.uniform() * 0.4 - 0.2;
+}
+
+// The per-step scan reads the walls near the robot from a LocalWalls set
+// refreshed as it moves; it must give the index scan's readings bit for bit
+// (same walls, same arithmetic), for every ring layout and both models.
+TEST(Sonar, ScanFromLocalWallsEqualsIndexScanExactly) {
+  Rng rng(12);
+  std::vector<geo::Segment> walls = scattered_walls(rng);
   walls.push_back({20, 20, 20, 20});  // zero length
   const geo::WallIndex index(walls);
   for (const auto model : {robot::SonarModel::exact, robot::SonarModel::corners})
@@ -307,9 +319,7 @@ TEST(Sonar, ScanFromLocalWallsEqualsIndexScanExactly) {
       geo::LocalWalls near;
       double x = 20, y = 20, heading = 0;
       for (int k = 0; k < 400; ++k) {
-        x = std::clamp(x + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
-        y = std::clamp(y + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
-        heading += rng.uniform() * 0.4 - 0.2;
+        walk(rng, x, y, heading);
         SonarScan a, b;
         ring.scan(index, x, y, heading, a);
         ring.scan(index, near, x, y, heading, b);
@@ -328,12 +338,7 @@ TEST(Sonar, ScanFromLocalWallsEqualsIndexScanExactly) {
 // at least `within`, whatever the ring, along random walks.
 TEST(Sonar, ShortScanKeepsEveryReadingNearerThanItsRange) {
   Rng rng(13);
-  std::vector<geo::Segment> walls;
-  for (int k = 0; k < 400; ++k) {
-    const double x = rng.uniform() * 40, y = rng.uniform() * 40;
-    const double a = rng.uniform() * 2 * kPi, l = 0.05 + rng.uniform() * (k % 10 == 0 ? 12 : 1.5);
-    walls.push_back({x, y, x + l * std::cos(a), y + l * std::sin(a)});
-  }
+  const std::vector<geo::Segment> walls = scattered_walls(rng);
   const geo::WallIndex index(walls);
   int beyond = 0;  // readings the short scan left out
   for (const auto& [count, cone] : std::vector<std::pair<int, double>>{{24, 30}, {16, 40}, {7, 170}})
@@ -343,9 +348,7 @@ TEST(Sonar, ShortScanKeepsEveryReadingNearerThanItsRange) {
       double x = 20, y = 20, heading = 0;
       int short_readings = 0;
       for (int k = 0; k < 300; ++k) {
-        x = std::clamp(x + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
-        y = std::clamp(y + rng.uniform() * 0.6 - 0.3, 0.0, 40.0);
-        heading += rng.uniform() * 0.4 - 0.2;
+        walk(rng, x, y, heading);
         SonarScan a, b;
         ring.scan(index, near, x, y, heading, a);
         ring.scan(index, near_short, x, y, heading, b, within);
