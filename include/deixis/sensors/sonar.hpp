@@ -45,7 +45,7 @@ class SonarRing {
   void scan(const geo::WallIndex& walls, geo::LocalWalls& near, double x, double y, double heading, SonarScan& out,
             double within = std::numeric_limits<double>::infinity()) const;
   // m the robot may move between refreshes of the walls near it (a refresh
-  // takes the walls within max_range + this).
+  // takes the walls within the scan's range + this).
   static constexpr double kLocalMargin = 1.0;
   // Adds Gaussian noise and clips to [min_range, max_range].
   void add_noise(SonarScan& s, Rng& rng) const;
