@@ -69,11 +69,13 @@ struct Node {
   sim::Command via;
 };
 
-// Every field of a state, exactly: an edge is cached only for the very same state.
+// Every field of a state, exactly (its bits): an edge is cached only for the
+// very same state. Raw bytes, not text: 96 of them against about 250 in hex
+// floats, and a large group's cache holds hundreds of thousands.
 std::string state_key(const sim::RobotState& s) {
-  return fmt::format("{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a},{:a}", s.x, s.y, s.heading, s.heading_rate,
-                     s.speed, s.cam_left.angle, s.cam_left.velocity, s.cam_right.angle, s.cam_right.velocity,
-                     s.head.angle, s.head.velocity, s.time);
+  const double f[] = {s.x,          s.y,          s.heading,          s.heading_rate,      s.speed,      s.cam_left.angle,
+                      s.cam_left.velocity, s.cam_right.angle, s.cam_right.velocity, s.head.angle, s.head.velocity, s.time};
+  return std::string(reinterpret_cast<const char*>(f), sizeof f);
 }
 
 std::string commands_key(const std::vector<sim::Command>& cmds) {
