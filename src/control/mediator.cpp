@@ -9,6 +9,14 @@
 namespace deixis::control {
 
 namespace {
+// The mediator's own margins, named once: mediate() applies them and
+// sonar_range_needed() bounds its thresholds by them.
+constexpr double kHysteresis = 0.2;  // m the goal direction must be clearer by to be taken back
+constexpr double kMoveOff = 0.1;     // m beyond the radius the body needs to move off along a direction
+constexpr double kBodyMargin = 0.02; // m beyond the radius the body sweeps
+constexpr double kCreepMargin = 0.1; // m beyond the radius the creep keeps from what is ahead
+// An echo counts as a neighbour's own when it reads this much (m) nearer: past reading noise.
+double echo_eps(double noise) { return 3 * noise + 0.01; }
 // Sensor first + k of a ring of n, for first and k in [0, n): one compare
 // instead of an integer division in the loops over a direction's sensors.
 int ring_index(int first, int k, int n) {
@@ -33,7 +41,7 @@ struct Sector {
 void echo_sectors(const sensors::SonarRing& ring, const sensors::SonarScan& scan, Sector* out) {
   const int N = scan.count;
   const double half = ring.config().cone / 2, sp = 2 * kPi / N;
-  const double eps = 3 * ring.config().noise + 0.01;  // farther beyond reading noise
+  const double eps = echo_eps(ring.config().noise);
   for (int i = 0; i < N; ++i) {
     const double r = scan.range[i];
     const double a = ring.sensor_angle(i);
@@ -101,17 +109,17 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
     }
     return f;
   };
-  const double body_w = p.radius + 0.02;
+  const double body_w = p.radius + kBodyMargin;
   // Hysteresis: after stepping away last period, the goal direction must be
   // clear by 0.2 m more to be taken again (without it the choice flickered
   // between the goal and a step every period at a doorway, and the robot
   // dithered in place).
   auto clear = [&](double a, bool goal_dir) {
-    const double hyst = goal_dir && in.prefer_side != 0 ? 0.2 : 0.0;
+    const double hyst = goal_dir && in.prefer_side != 0 ? kHysteresis : 0.0;
     // ... and the body must have room to move off along a at all (else it
     // crawled toward a wall at ever lower speed and ended stuck).
     if (m.corridor)
-      return corridor_free(a, 0, half_w) >= block_at + hyst && corridor_free(a, kPi / 2, body_w) >= p.radius + 0.1;
+      return corridor_free(a, 0, half_w) >= block_at + hyst && corridor_free(a, kPi / 2, body_w) >= p.radius + kMoveOff;
     int first, n;
     ring.sensors_covering(a, first, n);
     for (int k = 0; k < n; ++k)
@@ -184,7 +192,7 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
   // Creep the last centimetres, but never into what is ahead: the floor
   // ignored the sonar, so a robot turning in a pocket crept forward at
   // min_speed into the wall in front (0.1 m kept for reading noise).
-  const double room = cone_reading(0.0) - p.radius - 0.1;
+  const double room = cone_reading(0.0) - p.radius - kCreepMargin;
   if (in.stop_range > 0.02) v = std::max(v, std::min(m.min_speed, m.speed_gain * std::max(0.0, room)));
   out.speed = std::max(0.0, v);
   return out;
@@ -203,14 +211,14 @@ MediatorOutput mediate(const robot::RobotProfile& p, const sensors::SonarRing& r
 double sonar_range_needed(const robot::RobotProfile& p, double speed_limit) {
   const auto& m = p.mediator;
   if (!(m.speed_gain >= 0) || !(speed_limit >= 0)) return std::numeric_limits<double>::infinity();
-  double t0 = std::max({m.safety_distance + std::max(0.0, m.lookahead) * speed_limit + 0.2, p.radius + 0.1,
+  double t0 = std::max({m.safety_distance + std::max(0.0, m.lookahead) * speed_limit + kHysteresis, p.radius + kMoveOff,
                         m.side_distance, 0.0});
   if (m.speed_gain > 0)
-    t0 = std::max({t0, p.radius + p.max_speed / m.speed_gain, p.radius + 0.1 + m.min_speed / m.speed_gain});
+    t0 = std::max({t0, p.radius + p.max_speed / m.speed_gain, p.radius + kCreepMargin + m.min_speed / m.speed_gain});
   t0 += 0.05;
   if (!m.corridor) return t0;
-  const double hw = std::max(p.radius + m.corridor_margin, p.radius + 0.02);
-  const double eps = 3 * p.sonar.noise + 0.01;  // as echo_sectors
+  const double hw = std::max(p.radius + m.corridor_margin, p.radius + kBodyMargin);
+  const double eps = echo_eps(p.sonar.noise);
   return std::sqrt(t0 * t0 + hw * hw) + eps + 0.05;
 }
 
