@@ -124,24 +124,66 @@ Planner::Planner(const sim::Simulator& sim, const geo::FreeSpace& fs, Bounds b, 
   }
 }
 
-std::vector<std::string> Planner::visible_landmarks(const sim::RobotState& s) const {
+std::vector<const world::Landmark*> Planner::visible(const sim::RobotState& s) const {
   const auto& env = sim_.world().env();
   const auto& P = sim_.profile();
   // Within the reach of the head: the cameras can be turned to it.
   const double reach = P.head_pan.max + P.camera_left.max + P.camera.fov / 2;
-  std::vector<std::pair<double, std::string>> out;
+  const double range2 = P.tracking_range * P.tracking_range;
+  std::vector<std::pair<double, const world::Landmark*>> out;
   const world::Vec2 from(s.x, s.y);
   for (const auto& l : env.landmarks) {
     const world::Vec2 pos = world::landmark_position(l, s.time);
+    // The range first (landmark_in_sight tests it too): an imported map has
+    // a thousand landmarks, nearly all out of range.
+    if ((pos - from).squaredNorm() > range2) continue;
     const double bearing = wrap_pi(std::atan2(pos.y() - s.y, pos.x() - s.x) - s.heading);
     if (std::abs(bearing) > reach) continue;
     if (!sensors::landmark_in_sight(sim_.world(), l, pos, from, P.tracking_range)) continue;
-    out.emplace_back((pos - from).norm(), l.id);
+    out.emplace_back((pos - from).norm(), &l);
   }
-  std::sort(out.begin(), out.end());
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return a.first != b.first ? a.first < b.first : a.second->id < b.second->id;
+  });
+  std::vector<const world::Landmark*> ls;
+  ls.reserve(out.size());
+  for (const auto& [d, l] : out) ls.push_back(l);
+  return ls;
+}
+
+std::vector<std::string> Planner::visible_landmarks(const sim::RobotState& s) const {
   std::vector<std::string> ids;
-  for (auto& [d, id] : out) ids.push_back(std::move(id));
+  for (const auto* l : visible(s)) ids.push_back(l->id);
   return ids;
+}
+
+// Made rank by rank in the header's order, so that a state that sees hundreds
+// of landmarks (an imported map) does not build every pair to keep forty.
+std::vector<sim::Command> Planner::candidates(const sim::RobotState& s, const std::vector<std::string>& set) const {
+  const auto vis = visible(s);
+  std::vector<std::pair<const std::string*, int>> prims;  // (name, landmark count)
+  for (const auto& pname : set) {
+    const auto* e = sim_.catalog().find(pname);
+    // Goals are positions: a primitive that only turns cannot bring one closer.
+    const int n = e ? e->impl->landmark_count() : 0;
+    if (e && e->impl->moves() && (n == 1 || n == 2)) prims.emplace_back(&pname, n);
+  }
+  const auto cap = static_cast<size_t>(std::max(0, bounds_.max_candidates));
+  std::vector<sim::Command> cmds;
+  for (size_t j = 0; j < vis.size() && cmds.size() < cap; ++j)
+    for (size_t p = 0; p < prims.size() && cmds.size() < cap; ++p) {
+      const std::string& pname = *prims[p].first;
+      if (prims[p].second == 1) {
+        cmds.push_back({pname, {vis[j]->id}});
+        continue;
+      }
+      const world::Vec2 b = world::landmark_position(*vis[j], s.time);
+      for (size_t i = 0; i < j && cmds.size() < cap; ++i) {
+        const double w = (world::landmark_position(*vis[i], s.time) - b).norm();
+        if (w > 2 * sim_.profile().radius && w < bounds_.max_gap) cmds.push_back({pname, {vis[i]->id, vis[j]->id}});
+      }
+    }
+  return cmds;
 }
 
 double Planner::reach(const std::vector<std::string>& set) const {
@@ -278,36 +320,7 @@ struct Planner::Search {
                  moving ? std::llround(s.time / pl.bounds_.dedup_time) : 0};
   }
 
-  // Candidate commands from a state: each primitive of the set on each visible
-  // landmark (pairs of nearby landmarks for two-landmark primitives), nearest
-  // first, every primitive of the set for each landmark.
-  std::vector<sim::Command> candidates(const sim::RobotState& s) const {
-    const auto vis = pl.visible_landmarks(s);
-    std::vector<std::pair<size_t, sim::Command>> ranked;  // (rank of the farther landmark used, command)
-    for (const auto& pname : set) {
-      const auto* e = pl.sim_.catalog().find(pname);
-      // Goals are positions: a primitive that only turns cannot bring one closer.
-      if (!e || !e->impl->moves()) continue;
-      if (e->impl->landmark_count() == 1) {
-        for (size_t i = 0; i < vis.size(); ++i) ranked.push_back({i, {pname, {vis[i]}}});
-      } else if (e->impl->landmark_count() == 2) {
-        for (size_t i = 0; i < vis.size(); ++i)
-          for (size_t j = i + 1; j < vis.size(); ++j) {
-            const auto* a = env.find_landmark(vis[i]);
-            const auto* b = env.find_landmark(vis[j]);
-            const double w = (world::landmark_position(*a, s.time) - world::landmark_position(*b, s.time)).norm();
-            if (w > 2 * pl.sim_.profile().radius && w < pl.bounds_.max_gap) ranked.push_back({j, {pname, {vis[i], vis[j]}}});
-          }
-      }
-    }
-    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    std::vector<sim::Command> cmds;
-    for (auto& [r, c] : ranked) {
-      if (static_cast<int>(cmds.size()) >= pl.bounds_.max_candidates) break;
-      cmds.push_back(std::move(c));
-    }
-    return cmds;
-  }
+  std::vector<sim::Command> candidates(const sim::RobotState& s) const { return pl.candidates(s, set); }
 
   EdgeCache::Edge edge(const sim::RobotState& from, const sim::Command& c) {
     EdgeCache::Edge e;
@@ -327,7 +340,7 @@ struct Planner::Search {
   // A command's target point at time t: its landmark, or the midpoint of two.
   world::Vec2 target(const sim::Command& c, double t) const {
     std::vector<const world::Landmark*> ls;
-    for (const auto& id : c.landmarks) ls.push_back(env.find_landmark(id));
+    for (const auto& id : c.landmarks) ls.push_back(pl.sim_.world().find_landmark(id));
     return pl.sim_.target_point(ls, t);
   }
   double target_gap(const Node& from, const sim::Command& c) const {

@@ -58,7 +58,7 @@ void Simulator::check(const Command& c) const {
         throw std::invalid_argument(fmt::format("{} takes {} different landmarks, got '{}' twice", c.primitive, need,
                                                 c.landmarks[i]));
   for (const auto& l : c.landmarks)
-    if (!world_.env().find_landmark(l))
+    if (!world_.find_landmark(l))
       throw std::invalid_argument(fmt::format("unknown landmark '{}' in environment '{}'", l, world_.env().name));
 }
 
@@ -115,7 +115,7 @@ CommandResult Simulator::run_command(RobotState& s, const Command& cmd, Rng* rng
   const auto& entry = *catalog_.find(cmd.primitive);
   const auto& prim = *entry.impl;
   std::vector<const world::Landmark*> ls;
-  for (const auto& id : cmd.landmarks) ls.push_back(world_.env().find_landmark(id));
+  for (const auto& id : cmd.landmarks) ls.push_back(world_.find_landmark(id));
 
   const auto& P = profile_;
   const double dt = P.control_period;

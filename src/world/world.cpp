@@ -17,6 +17,7 @@ std::vector<geo::Segment> wall_segments(const Environment& env) {
 
 World::World(Environment env, double cell_size)
     : env_(std::move(env)), index_(wall_segments(env_), cell_size) {
+  for (std::size_t i = 0; i < env_.landmarks.size(); ++i) landmark_index_.emplace(env_.landmarks[i].id, i);  // first kept
   bool all_occlude = true;
   for (const auto& o : env_.obstacles) {
     obstacle_boxes_.push_back(geo::bounding_box(o.polygon));
@@ -96,6 +97,11 @@ bool World::in_free_space(Vec2 p, double clearance) const {
     return false;
   const double d = index_.nearest_distance(p.x(), p.y(), clearance + 1.0);
   return d > 0 && d >= clearance;
+}
+
+const Landmark* World::find_landmark(const std::string& id) const {
+  const auto it = landmark_index_.find(id);
+  return it == landmark_index_.end() ? nullptr : &env_.landmarks[it->second];
 }
 
 bool World::line_of_sight(Vec2 from, Vec2 to) const {

@@ -1,13 +1,21 @@
 // The operator model on purpose-built environments (tests/data/plan/).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 
+#include <fmt/format.h>
+
+#include "deixis/common/angles.hpp"
+#include "deixis/common/rng.hpp"
 #include "deixis/geometry/free_space.hpp"
+#include "deixis/geometry/polygon.hpp"
 #include "deixis/plan/planner.hpp"
 #include "deixis/primitives/catalog.hpp"
 #include "deixis/robot/profile.hpp"
+#include "deixis/sensors/camera.hpp"
 #include "support/fixtures.hpp"
 #include "support/test_paths.hpp"
 
@@ -29,6 +37,14 @@ struct Fixture {
         robot(bundled_profile ? test::robot_profile() : robot::crisman1993()),
         catalog(bundled_profile ? test::primitive_catalog()
                                 : primitives::default_catalog()),
+        world(env),
+        sim(world, robot, catalog),
+        fs(plan::build_free_space(env, robot.radius)) {}
+  // An environment built in code, with the built-in robot and catalog.
+  explicit Fixture(world::Environment e)
+      : env(std::move(e)),
+        robot(robot::crisman1993()),
+        catalog(primitives::default_catalog()),
         world(env),
         sim(world, robot, catalog),
         fs(plan::build_free_space(env, robot.radius)) {}
@@ -239,6 +255,82 @@ TEST(Planner, UnacceptedPlanSaysWhetherTheSearchWasCut) {
   ASSERT_EQ(ok.status, plan::Status::found) << ok.detail;
   EXPECT_TRUE(ok.validation.accepted);
   EXPECT_EQ(ok.budget, "");
+}
+
+// With hundreds of landmarks in sight (as in an imported map), the landmarks
+// and commands a state offers are what the planner used to build whole: every
+// landmark in the head's reach and in sight, nearest first (ties by id); then
+// every command and pair, stably sorted by the farther landmark's rank, and
+// the first max_candidates kept. The planner now makes them rank by rank.
+TEST(Planner, CandidatesAreTheFirstOfEveryCommandAndPairNearestFirst) {
+  world::Environment env = test::environment("environments/office_suite.yaml");
+  const world::World probe(env);
+  const geo::Box box = geo::bounding_box(env.boundary);
+  Rng rng(5);
+  auto uniform_point = [&] {
+    return world::Vec2(box.xmin + rng.uniform() * box.width(), box.ymin + rng.uniform() * box.height());
+  };
+  for (int k = 0; env.landmarks.size() < 400; ++k) {
+    const world::Vec2 p = uniform_point();
+    if (!probe.inside_or_on_walls(p)) continue;
+    std::optional<double> facing;
+    if (k % 3 == 0) facing = (rng.uniform() * 2 - 1) * kPi;
+    env.landmarks.push_back({fmt::format("extra_{:03d}", k), "", p, facing, {}});
+  }
+  Fixture f(env);
+  const auto& P = f.robot;
+  const double reach = P.head_pan.max + P.camera_left.max + P.camera.fov / 2;
+  int crowded = 0, pairs_cut = 0;
+  for (int n = 0; n < 40;) {
+    const world::Vec2 p = uniform_point();
+    if (!f.world.in_free_space(p, P.radius)) continue;
+    ++n;
+    sim::RobotState s;
+    s.x = p.x();
+    s.y = p.y();
+    s.heading = (rng.uniform() * 2 - 1) * kPi;
+    std::vector<std::pair<double, std::string>> seen;
+    for (const auto& l : f.env.landmarks) {
+      const double bearing = wrap_pi(std::atan2(l.at.y() - s.y, l.at.x() - s.x) - s.heading);
+      if (std::abs(bearing) > reach || !sensors::landmark_in_sight(f.world, l, l.at, p, P.tracking_range)) continue;
+      seen.emplace_back((l.at - p).norm(), l.id);
+    }
+    std::sort(seen.begin(), seen.end());
+    std::vector<std::string> vis;
+    for (const auto& [d, id] : seen) vis.push_back(id);
+    ASSERT_EQ(plan::Planner(f.sim, f.fs, {}).visible_landmarks(s), vis);
+    crowded += vis.size() >= 20;
+    for (const char* set_name : {"paper", "full"}) {
+      const auto& set = *f.catalog.find_set(set_name);
+      std::vector<std::pair<size_t, sim::Command>> ranked;
+      for (const auto& pname : set) {
+        const auto* e = f.catalog.find(pname);
+        if (!e->impl->moves()) continue;
+        if (e->impl->landmark_count() == 1)
+          for (size_t j = 0; j < vis.size(); ++j) ranked.push_back({j, {pname, {vis[j]}}});
+        if (e->impl->landmark_count() == 2)
+          for (size_t i = 0; i < vis.size(); ++i)
+            for (size_t j = i + 1; j < vis.size(); ++j) {
+              const double w = (f.env.find_landmark(vis[i])->at - f.env.find_landmark(vis[j])->at).norm();
+              if (w > 2 * P.radius && w < plan::Bounds{}.max_gap) ranked.push_back({j, {pname, {vis[i], vis[j]}}});
+            }
+      }
+      std::stable_sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (int cap : {0, 1, 7, 40, 100000}) {
+        plan::Bounds b;
+        b.max_candidates = cap;
+        std::vector<sim::Command> want;
+        for (const auto& [r, c] : ranked)
+          if (static_cast<int>(want.size()) < cap) want.push_back(c);
+        const auto got = plan::Planner(f.sim, f.fs, b).candidates(s, set);
+        ASSERT_EQ(got, want) << set_name << " cap " << cap << " at (" << s.x << ", " << s.y << ")";
+        if (cap == 40 && ranked.size() > 40 && want.back().landmarks.size() == 2) ++pairs_cut;
+      }
+    }
+  }
+  // The sample reached what the rank-by-rank order must get right.
+  EXPECT_GE(crowded, 10);
+  EXPECT_GE(pairs_cut, 5);
 }
 
 // The model's bounds (Primitive::reach and end_radius) hold for the commands

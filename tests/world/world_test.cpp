@@ -128,6 +128,20 @@ TEST(World, LandmarkOnAWallSeenFromTheFrontNotFromBehind) {
   EXPECT_FALSE(w.line_of_sight({3, 4}, knob.at));  // through the box
 }
 
+// The World's index by id answers as Environment::find_landmark does: the
+// same landmark (the first of a repeated id, which validate() refuses), and
+// null for an id that is not there.
+TEST(World, FindLandmarkByIdAnswersAsTheEnvironment) {
+  Environment e = room();
+  e.landmarks.push_back({"poster", "Second poster", {1, 2}, std::nullopt, {}});
+  const World w(e);
+  for (const auto& l : w.env().landmarks) EXPECT_EQ(w.find_landmark(l.id), w.env().find_landmark(l.id)) << l.id;
+  ASSERT_NE(w.find_landmark("poster"), nullptr);
+  EXPECT_EQ(w.find_landmark("poster")->label, "Poster");
+  EXPECT_EQ(w.find_landmark("nothing"), nullptr);
+  EXPECT_EQ(w.find_landmark(""), nullptr);
+}
+
 TEST(World, NonOccludingObstaclesBlockTheRobotNotTheView) {
   Environment e = room();
   e.obstacles[0].occludes = false;  // a low box

@@ -138,6 +138,15 @@ class Planner {
             std::uint64_t pair_seed = 0) const;
   // Landmarks an operator could point at from a state (ids, nearest first).
   std::vector<std::string> visible_landmarks(const sim::RobotState& s) const;
+  // The same landmarks (nearest first, ties by id), as the World's own.
+  std::vector<const world::Landmark*> visible(const sim::RobotState& s) const;
+  // The commands the search tries from a state, in its order: each primitive
+  // of `set` that moves the robot on each visible landmark, and on pairs of
+  // them (width over the robot's diameter, under Bounds::max_gap) for a
+  // two-landmark primitive; ordered by the farther landmark's rank, then the
+  // set's order, then the nearer landmark's rank; the first
+  // Bounds::max_candidates.
+  std::vector<sim::Command> candidates(const sim::RobotState& s, const std::vector<std::string>& set) const;
   // The farthest (m) one command of `set` can move the robot (the admissible bound's unit).
   double reach(const std::vector<std::string>& set) const;
   // The command bound for a pair whose disc-geodesic shortest path is `reference_length_m`.

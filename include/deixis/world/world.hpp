@@ -3,6 +3,8 @@
 // shared by every thread of a sweep. Per-episode state lives elsewhere.
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <unordered_map>
 
 #include "deixis/geometry/wall_index.hpp"
 #include "deixis/world/environment.hpp"
@@ -14,6 +16,10 @@ class World {
   explicit World(Environment env, double cell_size = 0.0);
 
   const Environment& env() const { return env_; }
+  // The landmark with this id (the first, as Environment::find_landmark), or
+  // null; by hash, since the planner looks landmarks up per command and an
+  // imported map has a thousand.
+  const Landmark* find_landmark(const std::string& id) const;
   const geo::WallIndex& walls() const { return index_; }
   // The walls that block sight (all but the non-occluding obstacles).
   const geo::WallIndex& sight_walls() const { return sight_ ? *sight_ : index_; }
@@ -29,6 +35,7 @@ class World {
 
  private:
   Environment env_;
+  std::unordered_map<std::string, std::size_t> landmark_index_;  // id -> index in env_.landmarks
   geo::WallIndex index_;
   std::shared_ptr<const geo::WallIndex> sight_;  // null when every wall occludes
   std::vector<geo::Box> obstacle_boxes_;
