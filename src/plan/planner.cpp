@@ -159,7 +159,8 @@ std::vector<std::string> Planner::visible_landmarks(const sim::RobotState& s) co
 
 // Made rank by rank in the header's order, so that a state that sees hundreds
 // of landmarks (an imported map) does not build every pair to keep forty.
-std::vector<sim::Command> Planner::candidates(const sim::RobotState& s, const std::vector<std::string>& set) const {
+std::vector<sim::Command> Planner::candidates(const sim::RobotState& s, const std::vector<std::string>& set,
+                                             bool* cut) const {
   const auto vis = visible(s);
   std::vector<std::pair<const std::string*, int>> prims;  // (name, landmark count)
   for (const auto& pname : set) {
@@ -168,7 +169,8 @@ std::vector<sim::Command> Planner::candidates(const sim::RobotState& s, const st
     const int n = e ? e->impl->landmark_count() : 0;
     if (e && e->impl->moves() && (n == 1 || n == 2)) prims.emplace_back(&pname, n);
   }
-  const auto cap = static_cast<size_t>(std::max(0, bounds_.max_candidates));
+  const auto keep = static_cast<size_t>(std::max(0, bounds_.max_candidates));
+  const size_t cap = keep + (cut ? 1 : 0);  // one more, to tell whether any was left out
   std::vector<sim::Command> cmds;
   for (size_t j = 0; j < vis.size() && cmds.size() < cap; ++j)
     for (size_t p = 0; p < prims.size() && cmds.size() < cap; ++p) {
@@ -183,6 +185,8 @@ std::vector<sim::Command> Planner::candidates(const sim::RobotState& s, const st
         if (w > 2 * sim_.profile().radius && w < bounds_.max_gap) cmds.push_back({pname, {vis[i]->id, vis[j]->id}});
       }
     }
+  if (cut) *cut = cmds.size() > keep;
+  if (cmds.size() > keep) cmds.pop_back();
   return cmds;
 }
 
@@ -320,7 +324,12 @@ struct Planner::Search {
                  moving ? std::llround(s.time / pl.bounds_.dedup_time) : 0};
   }
 
-  std::vector<sim::Command> candidates(const sim::RobotState& s) const { return pl.candidates(s, set); }
+  std::vector<sim::Command> candidates(const sim::RobotState& s) {
+    bool cut = false;
+    auto cmds = pl.candidates(s, set, &cut);
+    out.capped += cut ? 1 : 0;
+    return cmds;
+  }
 
   EdgeCache::Edge edge(const sim::RobotState& from, const sim::Command& c) {
     EdgeCache::Edge e;
@@ -481,13 +490,18 @@ struct Planner::Search {
     out.status = Status::no_plan;
     // The proof is about the model, in which states in one place are one
     // state (the first to reach it): say so, with the place's size.
+    // The candidate cap is part of the model too: say where it left commands out.
     out.detail = fmt::format("proved: no sequence of at most {} commands from [{}] ends inside the goal, states within "
-                             "{:g} m and {:g} deg taken as one ({} states expanded; closest approach {:.2f} m{})",
+                             "{:g} m and {:g} deg taken as one ({} states expanded; closest approach {:.2f} m{}{})",
                              K, fmt::join(set, ", "), pl.bounds_.dedup_xy, rad2deg(pl.bounds_.dedup_heading),
                              out.expansions, out.best_distance_m,
                              out.excluded ? fmt::format("; {} commands beyond the model's bounds not counted, e.g. {}",
                                                         out.excluded, out.excluded_example)
-                                          : "");
+                                          : "",
+                             out.capped ? fmt::format("; at {} of the {} states expanded more commands were in sight "
+                                                      "than planner.max_candidates ({}): only the nearest were tried",
+                                                      out.capped, out.expansions, pl.bounds_.max_candidates)
+                                        : "");
   }
 };
 

@@ -322,8 +322,10 @@ TEST(Planner, CandidatesAreTheFirstOfEveryCommandAndPairNearestFirst) {
         std::vector<sim::Command> want;
         for (const auto& [r, c] : ranked)
           if (static_cast<int>(want.size()) < cap) want.push_back(c);
-        const auto got = plan::Planner(f.sim, f.fs, b).candidates(s, set);
+        bool cut = false;
+        const auto got = plan::Planner(f.sim, f.fs, b).candidates(s, set, &cut);
         ASSERT_EQ(got, want) << set_name << " cap " << cap << " at (" << s.x << ", " << s.y << ")";
+        EXPECT_EQ(cut, ranked.size() > static_cast<size_t>(cap)) << set_name << " cap " << cap;
         if (cap == 40 && ranked.size() > 40 && want.back().landmarks.size() == 2) ++pairs_cut;
       }
     }
@@ -331,6 +333,28 @@ TEST(Planner, CandidatesAreTheFirstOfEveryCommandAndPairNearestFirst) {
   // The sample reached what the rank-by-rank order must get right.
   EXPECT_GE(crowded, 10);
   EXPECT_GE(pairs_cut, 5);
+}
+
+// A proof is about the nearest max_candidates commands of each state: where
+// the cap left commands out, the no_plan detail says at how many states.
+TEST(Planner, NoPlanSaysWhereTheCandidateCapLeftCommandsOut) {
+  Fixture f("barrier.yaml");
+  const auto all = f.plan("west", "behind", "approach_only");
+  ASSERT_EQ(all.status, plan::Status::no_plan) << all.detail;
+  EXPECT_EQ(all.capped, 0u);
+  EXPECT_EQ(all.detail.find("max_candidates"), std::string::npos) << all.detail;
+  plan::Bounds b;
+  b.max_candidates = 1;
+  Fixture g("barrier.yaml");
+  const auto one = g.plan("west", "behind", "approach_only", b);
+  ASSERT_EQ(one.status, plan::Status::no_plan) << one.detail;  // fewer commands: still none
+  EXPECT_GE(one.capped, 1u);
+  EXPECT_LE(one.capped, one.expansions);
+  EXPECT_NE(one.detail.find(fmt::format("at {} of the {} states expanded more commands were in sight than "
+                                        "planner.max_candidates (1): only the nearest were tried",
+                                        one.capped, one.expansions)),
+            std::string::npos)
+      << one.detail;
 }
 
 // The model's bounds (Primitive::reach and end_radius) hold for the commands

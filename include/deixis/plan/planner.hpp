@@ -82,6 +82,8 @@ struct Plan {
                                        // candidate was accepted (a robust plan may exist: unknown); else ""
   int excluded = 0;                    // simulated commands beyond the model's bounds (reach, end radius), not counted
   std::string excluded_example;        // the first of them, in words
+  std::uint64_t capped = 0;            // states expanded that offered more commands than Bounds::max_candidates
+                                       // (the farther ones were not tried: a no_plan is about the nearest only)
   double best_distance_m = -1;         // m, closest a searched state came to the goal disc (0: inside)
   Validation validation;               // of the chosen plan
   int candidates = 0;                  // candidate plans validated by this search
@@ -145,8 +147,9 @@ class Planner {
   // them (width over the robot's diameter, under Bounds::max_gap) for a
   // two-landmark primitive; ordered by the farther landmark's rank, then the
   // set's order, then the nearer landmark's rank; the first
-  // Bounds::max_candidates.
-  std::vector<sim::Command> candidates(const sim::RobotState& s, const std::vector<std::string>& set) const;
+  // Bounds::max_candidates. *cut (when given): whether the state offered more.
+  std::vector<sim::Command> candidates(const sim::RobotState& s, const std::vector<std::string>& set,
+                                       bool* cut = nullptr) const;
   // The farthest (m) one command of `set` can move the robot (the admissible bound's unit).
   double reach(const std::vector<std::string>& set) const;
   // The command bound for a pair whose disc-geodesic shortest path is `reference_length_m`.
