@@ -157,8 +157,8 @@ std::vector<std::string> Planner::visible_landmarks(const sim::RobotState& s) co
   return ids;
 }
 
-// Made rank by rank in the header's order, so that a state that sees hundreds
-// of landmarks (an imported map) does not build every pair to keep forty.
+// Made rank by rank in the header's order, so that a state that sees fifty
+// landmarks (an imported map) does not build their 1,225 pairs to keep forty.
 std::vector<sim::Command> Planner::candidates(const sim::RobotState& s, const std::vector<std::string>& set,
                                              bool* cut) const {
   const auto vis = visible(s);

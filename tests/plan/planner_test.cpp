@@ -257,7 +257,7 @@ TEST(Planner, UnacceptedPlanSaysWhetherTheSearchWasCut) {
   EXPECT_EQ(ok.budget, "");
 }
 
-// With hundreds of landmarks in sight (as in an imported map), the landmarks
+// With hundreds of landmarks, tens in sight (as in an imported map), the landmarks
 // and commands a state offers are what the planner used to build whole: every
 // landmark in the head's reach and in sight, nearest first (ties by id); then
 // every command and pair, stably sorted by the farther landmark's rank, and
