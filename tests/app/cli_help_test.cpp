@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -151,6 +152,47 @@ TEST(CliHelp, PlanJsonTextAgreesWithItsNumbers) {
   EXPECT_EQ(std::stoull(detail.substr(at + 7)), j["expansions"].get<std::uint64_t>()) << detail;
   const std::string from = j["chosen_from"];
   if (!from.empty()) EXPECT_TRUE(has(detail, "(the plan of subset " + from + ")")) << detail;
+}
+
+// plan --json counts the states whose commands the candidate cap cut, and a
+// no_plan's words say so only then: the barrier room has 3 landmarks; with 68
+// more along its west and south walls (none of which sees past the barrier)
+// every state offers more than 40 approaches.
+TEST(CliHelp, PlanJsonCountsTheStatesTheCandidateCapCut) {
+  const auto plain = run_deixis({"plan", "--env", "tests/data/plan/barrier.yaml", "--start", "west", "--goal", "behind",
+                                 "--set", "approach_only", "--json"},
+                                source_dir());
+  ASSERT_EQ(plain.exit_code, 1) << plain.err;  // no plan
+  const auto p = nlohmann::json::parse(plain.out);
+  EXPECT_EQ(p["status"], "no_plan");
+  EXPECT_EQ(p["capped_states"], 0);
+  EXPECT_FALSE(has(p["detail"].get<std::string>(), "max_candidates")) << p["detail"];
+
+  std::string text = read_file(source_dir() + "/tests/data/plan/barrier.yaml");
+  std::string extra;
+  for (int i = 1; i < 30; ++i)
+    extra += "  - {id: south_" + std::to_string(i) + ", at: [" + std::to_string(0.2 * i) + ", 0], facing: 90}\n";
+  for (int i = 1; i < 40; ++i)
+    extra += "  - {id: west_" + std::to_string(i) + ", at: [0, " + std::to_string(0.2 * i) + "], facing: 0}\n";
+  const auto at = text.find("landmarks:\n");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 11, extra);
+  const std::string file = temp_dir("cli_capped") + "/crowded.yaml";
+  std::ofstream(file) << text;
+  const auto crowded = run_deixis({"plan", "--env", file, "--start", "west", "--goal", "behind", "--set", "approach_only",
+                                   "--json"},
+                                  source_dir());
+  ASSERT_EQ(crowded.exit_code, 1) << crowded.err;
+  const auto c = nlohmann::json::parse(crowded.out);
+  ASSERT_EQ(c["status"], "no_plan") << c["detail"];
+  const auto capped = c["capped_states"].get<std::uint64_t>();
+  const auto expanded = c["expansions"].get<std::uint64_t>();
+  EXPECT_GE(capped, 1u);
+  EXPECT_LE(capped, expanded);
+  EXPECT_TRUE(has(c["detail"].get<std::string>(), "at " + std::to_string(capped) + " of the " + std::to_string(expanded) +
+                                                      " states expanded more commands were in sight than "
+                                                      "planner.max_candidates (40)"))
+      << c["detail"];
 }
 
 }  // namespace
