@@ -290,7 +290,6 @@ struct Planner::Search {
   using Item = std::tuple<int, int, double, double, int>;
 
   const Planner& pl;
-  const world::Environment& env;
   const world::Start& start;
   const world::Goal& goal;
   const std::vector<std::string>& set;
@@ -528,7 +527,7 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     return out;
   }
 
-  Search s{*this, env, start, goal, set, pair_seed, has_moving(env), reach(set),
+  Search s{*this, start, goal, set, pair_seed, has_moving(env), reach(set),
            std::min(out.max_commands, length_limit), out, {}, {}, {}, {}, {}};
   s.run(s0);
   s.conclude();
