@@ -92,6 +92,7 @@ void add_plan_fields(nlohmann::json& j, const plan::Plan& p, const std::vector<s
   j["plan_success_lb"] = p.validation.lower;
   j["plan_accepted"] = p.validation.accepted;
   j["plan_capped_states"] = p.capped;
+  j["plan_search"] = p.search;
 }
 
 // Long (about 105 lines): load, choose commands (given or planned), run, write the

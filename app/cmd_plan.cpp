@@ -75,7 +75,8 @@ void add_plan(CLI::App& app, int& exit_code) {
                        {"candidates", p.candidates}, {"rollouts", p.rollouts}, {"sim_steps", p.sim_steps},
                        {"validation_runs", p.validation.runs}, {"validation_successes", p.validation.successes},
                        {"success_lb", p.validation.lower}, {"accepted", p.validation.accepted},
-                       {"chosen_from", p.chosen_from}, {"capped_states", p.capped}};
+                       {"chosen_from", p.chosen_from}, {"capped_states", p.capped},
+                       {"search", p.search}};
       // plan --json has always listed "landmarks", also for one landmark.
       j["commands"] = format::to_json(p.commands);
       for (std::size_t i = 0; i < p.commands.size(); ++i) j["commands"][i]["landmarks"] = p.commands[i].landmarks;

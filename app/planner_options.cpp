@@ -24,6 +24,10 @@ void add_planner_options(CLI::App* cmd, PlannerArgs& a) {
   cmd->add_option("--validation-runs", a.validation_runs, "Noisy rollouts per candidate plan at most")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  cmd->add_option("--fallback", a.fallback,
+                  "After a fewest-commands search cut by a budget: greedy (search again, best first) or none")
+      ->check(CLI::IsMember({"greedy", "none"}))
+      ->capture_default_str();
   cmd->add_option("--experiment-seed", a.experiment_seed, "Seed the validation as a sweep with this seed would")
       ->capture_default_str();
 }
@@ -36,6 +40,7 @@ plan::Bounds to_bounds(const PlannerArgs& a, bool validate_noise) {
   b.max_plan_steps = a.max_plan_steps;
   b.min_success = a.min_success;
   b.validation_runs = a.validation_runs;
+  b.fallback = a.fallback == "none" ? plan::Fallback::none : plan::Fallback::greedy;
   b.validate_noise = validate_noise;
   return b;
 }

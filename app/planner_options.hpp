@@ -17,6 +17,7 @@ struct PlannerArgs {
   std::uint64_t max_plan_steps = plan::Bounds{}.max_plan_steps;
   double min_success = plan::Bounds{}.min_success;
   int validation_runs = plan::Bounds{}.validation_runs;
+  std::string fallback = plan::to_string(plan::Bounds{}.fallback);  // greedy or none
   std::uint64_t experiment_seed = 1;  // the experiment's `seed`: validation rollouts are seeded from the pair under it
 };
 

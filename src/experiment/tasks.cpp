@@ -172,7 +172,8 @@ std::string config_json(const Spec& spec) {
                   {"validation_runs", b.validation_runs},
                   {"min_success", b.min_success},
                   {"max_validated", b.max_validated},
-                  {"planner_version", 2}};
+                  {"fallback", plan::to_string(b.fallback)},
+                  {"planner_version", 3}};
   j["episode"] = {{"max_time_s", spec.episode.max_time_s}, {"max_steps", spec.episode.max_steps}};
   auto& params = j["params"] = json::object();
   for (const auto& [k, v] : spec.params) params[k] = v;

@@ -106,6 +106,12 @@ void read_planner(Ctx& ctx, const YAML::Node& n, plan::Bounds& b) {
   }
   if (auto x = p.get("max_validated", false))
     if (auto v = int_in(ctx, *x, "$.planner.max_validated", 1, 10000)) b.max_validated = static_cast<int>(*v);
+  if (auto x = p.get("fallback", false)) {
+    const auto s = read_string(ctx, *x, "$.planner.fallback");
+    if (s == "greedy") b.fallback = plan::Fallback::greedy;
+    else if (s == "none") b.fallback = plan::Fallback::none;
+    else if (s) ctx.error(*x, "$.planner.fallback", fmt::format("must be greedy or none, got '{}'", *s));
+  }
   p.finish();
 }
 

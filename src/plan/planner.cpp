@@ -29,7 +29,21 @@ const char* to_string(Status s) {
   return "unknown";
 }
 
+const char* to_string(Fallback f) {
+  switch (f) {
+    case Fallback::none: return "none";
+    case Fallback::greedy: return "greedy";
+  }
+  return "unknown";
+}
+
 namespace {
+
+// The greedy fallback's order: a command's target's distance from the goal
+// plus this much per command so far (m), so that of two routes toward the
+// goal the one with fewer commands goes first (0.5 simulated the fewest
+// steps of 0.5, 2, 4 and 8 m on experiments/bench-plan.yaml; docs/performance.md).
+constexpr double kGreedyMetresPerCommand = 0.5;
 
 std::atomic<std::uint64_t> g_simulated_steps{0};  // relaxed: a statistic, never a result
 
@@ -95,6 +109,7 @@ struct Candidate {
   std::vector<sim::Command> commands;
   Validation v;
   std::string from;  // "" own search, else the subset set's name
+  std::string search;  // the search that found it (Plan::search)
 };
 
 // Robustness first (lower bound), then fewer commands, then a shorter nominal path.
@@ -105,11 +120,15 @@ bool better(const Candidate& a, const Candidate& b) {
   return a.v.nominal_path_length_m < b.v.nominal_path_length_m;
 }
 
+std::string cut_name(const std::string& budget) {
+  return budget == "max_validated" ? "planner.max_validated candidates" : "the budget " + budget;
+}
+
 // The words for a found plan that was never accepted, when the search was cut.
 std::string cut_words(const std::string& budget) {
   if (budget.empty()) return "";
   return fmt::format("; unknown whether a robust plan exists: the search stopped at {} before one was accepted",
-                     budget == "max_validated" ? "planner.max_validated candidates" : "the budget " + budget);
+                     cut_name(budget));
 }
 
 }  // namespace
@@ -286,7 +305,10 @@ struct Planner::Search {
   // (f, deeper first, the target's distance from the goal, cost driven so
   // far, first queued). f is admissible (the proofs rest on it); within one f
   // the command whose target is nearest the goal goes first, since a command
-  // ends near its target whatever its bound allows.
+  // ends near its target whatever its bound allows. The greedy fallback
+  // queues (0, 0, that distance plus kGreedyMetresPerCommand per command,
+  // ...): best first toward the goal; f still decides what is queued at all,
+  // so its open list empties only when the same bounded model is exhausted.
   using Item = std::tuple<int, int, double, double, int>;
 
   const Planner& pl;
@@ -298,6 +320,10 @@ struct Planner::Search {
   double D;     // m, the farthest one command of the set moves the robot
   int K;        // the command bound
   Plan& out;
+  bool greedy;                     // the fallback's order (else fewest commands)
+  std::uint64_t expansions0 = 0;   // out's counts when this search began: each search has its own budgets
+  std::uint64_t steps0 = 0;
+  std::string first_cut;           // greedy: what cut the fewest-commands search before it (Plan::budget's words)
 
   std::vector<Node> nodes;
   std::vector<Pending> pending;
@@ -375,7 +401,9 @@ struct Planner::Search {
       const int f = d + commands_to(optimistic_gap(nodes[idx], c, tg));
       if (f > K) continue;  // no plan through it within the bound
       pending.push_back({idx, std::move(c)});
-      open.emplace(f, -d, tg, nodes[idx].cost, static_cast<int>(pending.size()) - 1);
+      const int seq = static_cast<int>(pending.size()) - 1;
+      if (greedy) open.emplace(0, 0, tg + kGreedyMetresPerCommand * d, nodes[idx].cost, seq);
+      else open.emplace(f, -d, tg, nodes[idx].cost, seq);
     }
   }
 
@@ -404,9 +432,10 @@ struct Planner::Search {
   // the search is done: candidates come in order of length, so none later can
   // beat an accepted plan that no run failed. (The sequential test stops an
   // accepted run at the successes it needs, so no failure means the highest
-  // lower bound there is.)
+  // lower bound there is.) The greedy fallback stops at its first accepted
+  // plan, and has no candidate cap (its budgets bound it).
   bool take_candidate(int idx, const sim::Command& c) {
-    Candidate cand{rebuild(idx, c), {}, ""};
+    Candidate cand{rebuild(idx, c), {}, "", greedy ? "greedy" : "fewest_commands"};
     cand.v = pl.validate(start, goal, cand.commands, pair_seed);
     ++out.candidates;
     out.rollouts += static_cast<std::uint64_t>(pl.bounds_.validate_noise ? cand.v.runs : 0);
@@ -416,16 +445,16 @@ struct Planner::Search {
     if (cand.v.nominal_reached) {
       found.push_back(std::move(cand));
       const auto& v = found.back().v;
-      if (v.accepted && v.successes == v.runs) done = true;
+      if (v.accepted && (greedy || v.successes == v.runs)) done = true;
     }
     if (done) return true;
-    if (out.candidates < pl.bounds_.max_validated) return false;
+    if (greedy || out.candidates < pl.bounds_.max_validated) return false;
     out.budget = "max_validated";  // stopped before a plan was accepted: a robust one may still exist
     return true;
   }
 
   void run(const sim::RobotState& s0) {
-    out.best_distance_m = gap(s0);
+    out.best_distance_m = out.best_distance_m < 0 ? gap(s0) : std::min(out.best_distance_m, gap(s0));
     nodes.reserve(1024);
     nodes.push_back({s0, 0, 0.0, -1, {}});
     depth_of[place(s0)] = 0;
@@ -433,7 +462,7 @@ struct Planner::Search {
     while (!open.empty()) {
       const int pi = std::get<4>(open.top());
       open.pop();
-      if (out.sim_steps >= pl.bounds_.max_plan_steps) {
+      if (out.sim_steps - steps0 >= pl.bounds_.max_plan_steps) {
         out.budget = "max_plan_steps";
         return;
       }
@@ -449,7 +478,7 @@ struct Planner::Search {
       const Place p = place(e.end);
       auto it = depth_of.find(p);
       if (it != depth_of.end() && it->second <= d) continue;
-      if (out.expansions >= pl.bounds_.max_expansions) {
+      if (out.expansions - expansions0 >= pl.bounds_.max_expansions) {
         out.budget = "max_expansions";
         return;
       }
@@ -473,17 +502,28 @@ struct Planner::Search {
       // was accepted stays: whether a robust plan exists is then unknown.
       if (best->v.accepted) out.budget.clear();
       out.detail = fmt::format("{} command{}, {}/{} validation runs reached the goal (lower bound {:.2f}{}); {} candidate{} "
-                               "after {} expansions{}",
+                               "after {} expansions{}{}",
                                out.commands.size(), out.commands.size() == 1 ? "" : "s", best->v.successes, best->v.runs,
                                best->v.lower, best->v.accepted ? ", accepted" : ", below planner.min_success",
-                               out.candidates, out.candidates == 1 ? "" : "s", out.expansions, cut_words(out.budget));
+                               out.candidates, out.candidates == 1 ? "" : "s", out.expansions,
+                               greedy ? fmt::format("; the fewest-commands search stopped at {} before a plan was "
+                                                    "accepted, and this is the greedy fallback's choice: not known to "
+                                                    "have the fewest commands",
+                                                    cut_name(first_cut))
+                                      : "",
+                               cut_words(out.budget));
       return;
     }
     if (!out.budget.empty()) {
       out.status = Status::budget_exhausted;
-      out.detail = fmt::format("unknown: the budget {} ran out after {} expansions and {} control steps; closest "
+      out.detail = fmt::format("unknown: the budget {} ran out after {} expansions and {} control steps{}; closest "
                                "approach {:.2f} m from the goal",
-                               out.budget, out.expansions, out.sim_steps, out.best_distance_m);
+                               out.budget, out.expansions, out.sim_steps,
+                               greedy ? fmt::format(" (the fewest-commands search stopped at {}, then the greedy "
+                                                    "fallback at its own)",
+                                                    cut_name(first_cut))
+                                      : "",
+                               out.best_distance_m);
       return;
     }
     out.status = Status::no_plan;
@@ -491,9 +531,14 @@ struct Planner::Search {
     // state (the first to reach it): say so, with the place's size.
     // The candidate cap is part of the model too: say where it left commands out.
     out.detail = fmt::format("proved: no sequence of at most {} commands from [{}] ends inside the goal, states within "
-                             "{:g} m and {:g} deg taken as one ({} states expanded; closest approach {:.2f} m{}{})",
+                             "{:g} m and {:g} deg taken as one ({} states expanded{}; closest approach {:.2f} m{}{})",
                              K, fmt::join(set, ", "), pl.bounds_.dedup_xy, rad2deg(pl.bounds_.dedup_heading),
-                             out.expansions, out.best_distance_m,
+                             out.expansions,
+                             greedy ? fmt::format(", the bounds exhausted by the greedy fallback after the "
+                                                  "fewest-commands search stopped at {}",
+                                                  cut_name(first_cut))
+                                    : "",
+                             out.best_distance_m,
                              out.excluded ? fmt::format("; {} commands beyond the model's bounds not counted, e.g. {}",
                                                         out.excluded, out.excluded_example)
                                           : "",
@@ -505,7 +550,7 @@ struct Planner::Search {
 };
 
 Plan Planner::search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
-                     std::uint64_t pair_seed, int length_limit) const {
+                     std::uint64_t pair_seed, int length_limit, bool may_fall_back) const {
   Plan out;
   const auto& env = sim_.world().env();
 
@@ -527,10 +572,26 @@ Plan Planner::search(const world::Start& start, const world::Goal& goal, const s
     return out;
   }
 
-  Search s{*this, start, goal, set, pair_seed, has_moving(env), reach(set),
-           std::min(out.max_commands, length_limit), out, {}, {}, {}, {}, {}};
+  const int K = std::min(out.max_commands, length_limit);
+  Search s{*this, start, goal, set, pair_seed, has_moving(env), reach(set), K, out, false, 0, 0, "", {}, {}, {}, {}, {}};
   s.run(s0);
   s.conclude();
+  out.search = "fewest_commands";
+  // Cut before a plan was accepted, and no subset has one: the pair's answer
+  // is unknown so far. The greedy fallback searches the same bounded model
+  // again, with budgets of its own, and judges its candidates beside the
+  // first search's. (Where a subset's plan was accepted the answer is known,
+  // and the fallback is not worth its time: it seeks a robust plan, not a
+  // shorter one.)
+  if (may_fall_back && bounds_.fallback == Fallback::greedy && !out.budget.empty()) {
+    Search g{*this, start, goal, set, pair_seed, has_moving(env), reach(set), K, out, true, out.expansions,
+             out.sim_steps, out.budget, {}, {}, {}, {}, {}};
+    out.budget.clear();
+    g.found = std::move(s.found);
+    g.run(s0);
+    g.conclude();
+    out.search = "greedy";
+  }
   return out;
 }
 
@@ -546,21 +607,23 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
     // plan, so the superset's own search stops at its length.
     std::vector<Candidate> subs;
     int limit = std::numeric_limits<int>::max();
+    bool sub_accepted = false;  // the pair has a robust plan already: its answer is known
     for (const auto& [name, prims] : sim_.catalog().sets) {
       const auto sub = sorted_set(prims);
       if (sub.size() >= key_set.size() || !std::includes(key_set.begin(), key_set.end(), sub.begin(), sub.end()))
         continue;
       const Plan p = plan(start, goal, prims, pair_seed);
       if (p.status != Status::found) continue;
-      subs.push_back({p.commands, p.validation, name});
+      subs.push_back({p.commands, p.validation, name, p.search});
+      sub_accepted = sub_accepted || p.validation.accepted;
       if (p.validation.accepted && p.validation.successes == p.validation.runs)
         limit = std::min(limit, static_cast<int>(p.commands.size()));
     }
-    Plan own = search(start, goal, set, pair_seed, limit);
+    Plan own = search(start, goal, set, pair_seed, limit, !sub_accepted);
     if (own.status == Status::unreachable || own.status == Status::no_visible_landmark) return own;
     Candidate best;
     bool have = own.status == Status::found;
-    if (have) best = {own.commands, own.validation, ""};
+    if (have) best = {own.commands, own.validation, "", own.search};
     for (const auto& c : subs)
       if (!have || better(c, best)) best = c, have = true;
     if (have && !best.from.empty()) {
@@ -571,6 +634,7 @@ Plan Planner::plan(const world::Start& start, const world::Goal& goal, const std
       own.nominal_time_s = best.v.nominal_time_s;
       if (best.v.accepted) own.budget.clear();  // else this set's own search says whether it was cut
       own.chosen_from = best.from;
+      own.search = best.search;  // the plan's own origin: a subset's greedy plan is not known to be the shortest
       // The figures beside this text (expansions, candidates) are this set's
       // own search, not the subset's: say so, with those numbers.
       own.detail = fmt::format("{} command{} (the plan of subset {}), {}/{} validation runs reached the goal (lower "

@@ -216,6 +216,7 @@ std::vector<CoverageRow> coverage_rows(const std::vector<PairSummary>& pairs) {
     if (p.plan_status == "no_plan") ++r.no_plan_pairs;
     if (p.budget_exhausted()) ++r.budget_exhausted_pairs;
     if (p.search_cut() && !p.covered()) ++r.search_cut_pairs;
+    if (p.planned() && p.plan.search == "greedy") ++r.greedy_pairs;
     if (p.plan_status == "unreachable") ++r.unreachable_pairs;
     if (p.plan_status == "no_visible_landmark") ++r.no_visible_landmark_pairs;
     if (p.plan_status == "error" || p.plan_status == "crashed" || p.task_status != "done") ++r.failed_pairs;
@@ -304,7 +305,7 @@ std::string tasks_csv(const std::vector<PairSummary>& pairs) {
                                 "plan_best_distance_m", "plan_max_commands", "plan_candidates", "plan_rollouts",
                                 "plan_rollout_steps", "plan_validation_runs", "plan_validation_successes",
                                 "plan_success_lb", "plan_accepted", "expansions", "sim_steps", "cache_hits",
-                                "cache_misses", "plan_wall_s", "attempts", "wall_s"};
+                                "cache_misses", "plan_wall_s", "attempts", "wall_s", "plan_search"};
   head.insert(head.end(), sweep.begin(), sweep.end());
   std::string out = csv_row(head);
   for (const auto& p : pairs) {
@@ -321,7 +322,7 @@ std::string tasks_csv(const std::vector<PairSummary>& pairs) {
         std::to_string(q.rollout_steps), std::to_string(q.validation_runs), std::to_string(q.validation_successes),
         q.success_lb < 0 ? "" : value(q.success_lb), q.accepted ? "1" : "0", std::to_string(q.expansions),
         std::to_string(q.sim_steps), std::to_string(q.cache_hits), std::to_string(q.cache_misses),
-        value(q.plan_wall_s), std::to_string(p.attempts), value(p.wall_s)};
+        value(q.plan_wall_s), std::to_string(p.attempts), value(p.wall_s), q.search};
     for (auto& v : sweep_fields(k.sweep_point, sweep)) row.push_back(std::move(v));
     out += csv_row(row);
   }
@@ -338,7 +339,7 @@ std::string coverage_csv(const std::vector<CoverageRow>& rows) {
                              "plan_success_rate", "plan_success_lo", "plan_success_hi", "success_rate_lo",
                              "success_rate_hi", "executions", "mean_spl_lo", "mean_spl_hi", "mean_soft_spl",
                              "mean_soft_spl_lo", "mean_soft_spl_hi", "mean_goal_distance_m", "goal_distance_lo_m",
-                             "goal_distance_hi_m", "search_cut_pairs"});
+                             "goal_distance_hi_m", "search_cut_pairs", "greedy_pairs"});
   for (const auto& r : rows)
     out += csv_row({r.experiment, r.environment, r.primitive_set, r.sweep_point, std::to_string(r.pairs),
                     std::to_string(r.reachable_pairs), std::to_string(r.planned_pairs),
@@ -353,7 +354,7 @@ std::string coverage_csv(const std::vector<CoverageRow>& rows) {
                     std::to_string(r.executions), value(r.mean_spl_ci.lo), value(r.mean_spl_ci.hi),
                     value(r.mean_soft_spl), value(r.mean_soft_spl_ci.lo), value(r.mean_soft_spl_ci.hi),
                     value(r.mean_goal_distance_m), value(r.goal_distance_ci.lo), value(r.goal_distance_ci.hi),
-                    std::to_string(r.search_cut_pairs)});
+                    std::to_string(r.search_cut_pairs), std::to_string(r.greedy_pairs)});
   return out;
 }
 

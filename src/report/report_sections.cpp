@@ -150,13 +150,18 @@ std::string summary_html(const ReportModel& m) {
                      html_escape(r.environment), m.set_colour(r.primitive_set), html_escape(r.primitive_set));
     if (m.swept()) h += fmt::format("<td>{}</td>", html_escape(m.points[point_of[r.sweep_point]].label));
     h += fmt::format(
-        "<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
+        "<td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}{}</td><td class=\"n\">{}</td>"
         "<td class=\"n{}\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
         "<td class=\"n existence\">{}</td><td class=\"n coverage\">{} <small>{}</small></td>"
         "<td class=\"n plan-success\">{} <small>{}</small></td><td class=\"n\">{}</td><td class=\"n\">{}</td>"
         "<td class=\"n success-all\">{} <small>{}</small></td><td class=\"n\">{} <small>{}</small></td>"
         "<td class=\"n\">{} <small>{}</small></td><td class=\"n\">{} <small>{}</small></td></tr>\n",
-        r.pairs, r.reachable_pairs, r.planned_pairs, r.no_plan_pairs, r.budget_exhausted_pairs ? " unknown" : "",
+        r.pairs, r.reachable_pairs, r.planned_pairs,
+        r.greedy_pairs ? fmt::format(" <small title=\"found by the greedy fallback after the fewest-commands search "
+                                     "was cut: not known to have the fewest commands\">({} greedy)</small>",
+                                     r.greedy_pairs)
+                       : "",
+        r.no_plan_pairs, r.budget_exhausted_pairs ? " unknown" : "",
         r.budget_exhausted_pairs, r.unreachable_pairs, r.no_visible_landmark_pairs, r.successful_pairs,
         pct(r.existence), html_escape(coverage_range(r)), pct_interval(r.coverage_low_ci), pct(r.plan_success_rate),
         pct_interval(r.plan_success_ci), r.episodes, r.executions, pct(r.success_rate), pct_interval(r.success_ci),
@@ -221,7 +226,9 @@ std::string cell_title(const TaskData& t) {
   std::string s = fmt::format("{} → {} · {}\n", t.p.key.start, t.p.key.goal, t.p.key.primitive_set);
   if (t.p.task_status != "done") s += fmt::format("task {}: {}\n", t.p.task_status, t.p.error);
   if (t.p.planned())
-    s += fmt::format("plan ({} command{}): {}\n", t.p.n_commands, t.p.n_commands == 1 ? "" : "s", t.p.words);
+    s += fmt::format("plan ({} command{}{}): {}\n", t.p.n_commands, t.p.n_commands == 1 ? "" : "s",
+                     t.p.plan.search == "greedy" ? ", from the greedy fallback: not known to be the fewest" : "",
+                     t.p.words);
   else
     s += fmt::format("{}: {}{}\n",
                      t.p.budget_exhausted()           ? "unknown, budget exhausted"

@@ -178,6 +178,7 @@ store::PlanInfo plan_info(const plan::Plan& plan, const world::Environment& env)
   pi.validation_successes = plan.status == plan::Status::found ? plan.validation.successes : 0;
   pi.success_lb = plan.status == plan::Status::found ? plan.validation.lower : -1;
   pi.accepted = plan.status == plan::Status::found && plan.validation.accepted;
+  pi.search = plan.search;
   return pi;
 }
 

@@ -143,6 +143,9 @@ const TaskColumn kTaskColumns[] = {
     {"plan_accepted", "INTEGER NOT NULL DEFAULT 0 CHECK (plan_accepted IN (0, 1))", 2, "0",
      [](Stmt& s, int i, const TaskRecord& t, int) { s.bind(i, t.plan.accepted); },
      [](const Stmt& s, int c, TaskRecord& t) { t.plan.accepted = flag(s.integer(c)); }},
+    {"plan_search", "TEXT NOT NULL DEFAULT '' CHECK (plan_search IN ('', 'fewest_commands', 'greedy'))", 4, "''",
+     [](Stmt& s, int i, const TaskRecord& t, int) { s.bind(i, t.plan.search); },
+     [](const Stmt& s, int c, TaskRecord& t) { t.plan.search = s.text(c); }},
 };
 
 const EpisodeColumn kEpisodeColumns[] = {

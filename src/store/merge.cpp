@@ -63,6 +63,7 @@ std::optional<std::string> result_difference(const TaskRecord& a, const TaskReco
   if ((d = integer("plan validation successes", p.validation_successes, q.validation_successes))) return d;
   if ((d = dbl("plan success lower bound", p.success_lb, q.success_lb))) return d;
   if ((d = integer("plan accepted", p.accepted, q.accepted))) return d;
+  if ((d = str("plan search", p.search, q.search))) return d;
   if (a.episodes.size() != b.episodes.size())
     return fmt::format("episode count: {} vs {}", a.episodes.size(), b.episodes.size());
   for (std::size_t i = 0; i < a.episodes.size(); ++i) {

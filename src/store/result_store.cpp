@@ -270,7 +270,7 @@ CREATE VIEW episodes_full AS
   SELECT t.experiment, t.task_id, t.environment, t.env_hash, t.start_id, t.goal_id, t.primitive_set,
          t.sweep_point, t.status AS task_status, t.plan_status, t.plan_commands, t.plan_n_commands, t.plan_budget,
          t.plan_best_distance_m, t.plan_validation_runs, t.plan_validation_successes, t.plan_success_lb,
-         t.plan_accepted, e.repetition, e.seed,
+         t.plan_accepted, t.plan_search, e.repetition, e.seed,
          e.success, e.outcome, e.detail, e.commands_issued, e.commands_completed, e.path_length_m,
          e.reference_length_m, e.spl, e.sim_time_s, e.min_clearance_m, e.steps, e.final_x, e.final_y,
          e.failed_command, e.failed_primitive, e.failure_x, e.failure_y, e.goal_distance_m

@@ -20,7 +20,7 @@ inline constexpr std::int32_t kApplicationId = 0x44454958;  // "DEIX" in the fil
 // plan_accepted). 3: structured failures (failed_command ... goal_distance_m).
 // Older files are read (new columns as their defaults) but never written;
 // newer files are refused.
-inline constexpr int kSchemaVersion = 3;
+inline constexpr int kSchemaVersion = 4;
 inline constexpr int kBusyTimeoutMs = 30000;
 inline constexpr const char* kTraceFormat = "f64le-v2";     // 8 float64 + 1 int32 per sample (f32le-v1 read too)
 

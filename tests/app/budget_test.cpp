@@ -115,7 +115,7 @@ TEST(Budgets, ExpansionBudgetOfOneGivesUnknownNeverAFalseProof) {
     ++unknown;
     EXPECT_EQ(t.plan.budget, "max_expansions");
     EXPECT_NE(t.plan.detail.find("max_expansions"), std::string::npos) << t.plan.detail;
-    EXPECT_LE(t.plan.expansions, 1u);
+    EXPECT_LE(t.plan.expansions, 2u);  // one for each search: the fewest-commands one and the greedy fallback
     EXPECT_GE(t.plan.best_distance_m, 0);
     for (const auto& e : t.episodes) {
       EXPECT_EQ(e.outcome, "budget_exhausted");

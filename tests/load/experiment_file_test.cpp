@@ -241,6 +241,16 @@ TEST_F(ExperimentTest, FixedParamsAreAppliedAndRecorded) {
   EXPECT_NE(experiment::config_json(s), experiment::config_json(load(kBase)));
 }
 
+TEST_F(ExperimentTest, PlannerFallbackIsReadCheckedAndPartOfTheDefinition) {
+  const auto d = load(kBase);
+  EXPECT_EQ(d.planner.fallback, plan::Fallback::greedy);
+  const auto n = load(std::string(kBase) + "planner:\n  fallback: none\n");
+  EXPECT_EQ(n.planner.fallback, plan::Fallback::none);
+  EXPECT_EQ(nlohmann::json::parse(experiment::config_json(d))["planner"]["fallback"], "greedy");
+  EXPECT_NE(experiment::config_json(d), experiment::config_json(n));
+  expect_error(std::string(kBase) + "planner:\n  fallback: astar\n", 7, "$.planner.fallback", "greedy or none");
+}
+
 TEST_F(ExperimentTest, PairsCanBeRestricted) {
   const auto s = load(std::string(kBase) + "starts: [door]\ngoals: [corner, sofa]\n");
   const auto tasks = experiment::expand(s, experiment::sweep_points(s));

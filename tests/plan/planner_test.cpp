@@ -234,6 +234,7 @@ TEST(Planner, UnacceptedPlanSaysWhetherTheSearchWasCut) {
   b.min_success = 1.0;  // no run count can reach a lower bound of 1: nothing is ever accepted
   b.validation_runs = 3;
   b.max_validated = 1;
+  b.fallback = plan::Fallback::none;
   const auto cut = f.plan("foot", "top", "approach_only", b);
   ASSERT_EQ(cut.status, plan::Status::found) << cut.detail;
   EXPECT_FALSE(cut.validation.accepted);
@@ -247,6 +248,20 @@ TEST(Planner, UnacceptedPlanSaysWhetherTheSearchWasCut) {
   EXPECT_FALSE(all.validation.accepted);
   EXPECT_GE(all.candidates, 1);
   EXPECT_EQ(all.budget, "") << all.detail;
+  // The greedy fallback after the cut one validates every candidate too: the
+  // same definite answer, said to be the fallback's.
+  b.max_validated = 1;
+  b.fallback = plan::Fallback::greedy;
+  Fixture k("staircase.yaml");
+  const auto fb = k.plan("foot", "top", "approach_only", b);
+  ASSERT_EQ(fb.status, plan::Status::found) << fb.detail;
+  EXPECT_FALSE(fb.validation.accepted);
+  EXPECT_EQ(fb.budget, "") << fb.detail;
+  EXPECT_EQ(fb.search, "greedy");
+  EXPECT_NE(fb.detail.find("stopped at planner.max_validated candidates"), std::string::npos) << fb.detail;
+  EXPECT_GE(fb.candidates, all.candidates);
+  EXPECT_NE(fb.detail.find("greedy fallback"), std::string::npos) << fb.detail;
+  b.fallback = plan::Fallback::none;
   // Accepted: nothing is unknown, whatever stopped the search.
   b.min_success = 0.0;
   b.max_validated = 1;
@@ -374,10 +389,21 @@ TEST(Planner, TinyBudgetIsUnknownNeverNoPlan) {
   Fixture f("staircase.yaml");
   plan::Bounds b;
   b.max_expansions = 1;
+  b.fallback = plan::Fallback::none;
   const auto e = f.plan("foot", "top", "approach_only", b);
   EXPECT_EQ(e.status, plan::Status::budget_exhausted) << e.detail;
   EXPECT_EQ(e.budget, "max_expansions");
   EXPECT_EQ(e.expansions, 1u);
+  EXPECT_EQ(e.search, "fewest_commands");
+  // The greedy fallback has a budget of its own, and says so when it too runs out.
+  b.fallback = plan::Fallback::greedy;
+  Fixture g("staircase.yaml");
+  const auto eg = g.plan("foot", "top", "approach_only", b);
+  EXPECT_EQ(eg.status, plan::Status::budget_exhausted) << eg.detail;
+  EXPECT_EQ(eg.budget, "max_expansions");
+  EXPECT_EQ(eg.expansions, 2u);
+  EXPECT_EQ(eg.search, "greedy");
+  EXPECT_NE(eg.detail.find("then the greedy fallback"), std::string::npos) << eg.detail;
   EXPECT_GT(e.best_distance_m, 0);
   EXPECT_LT(e.best_distance_m, 15);  // progress: the first sign is closer to the goal than the start
   b = {};
@@ -386,6 +412,49 @@ TEST(Planner, TinyBudgetIsUnknownNeverNoPlan) {
   EXPECT_EQ(s.status, plan::Status::budget_exhausted) << s.detail;
   EXPECT_EQ(s.budget, "max_plan_steps");
   EXPECT_NE(s.detail.find("unknown"), std::string::npos) << s.detail;
+}
+
+// The greedy fallback: where the fewest-commands search ran out of its
+// budget before a plan was accepted, a second search, best first toward the
+// goal with budgets of its own, finds a robust plan (at least as long as the
+// fewest-commands one). Where the first search was not cut, the fallback
+// does not run and changes nothing.
+TEST(Planner, GreedyFallbackAnswersWhereTheCutSearchLeftUnknown) {
+  const std::string file = "environments/office_suite.yaml";
+  Fixture full(file);
+  const auto best = full.plan("reception_desk", "meeting_room", "paper");
+  ASSERT_EQ(best.status, plan::Status::found) << best.detail;
+  ASSERT_TRUE(best.validation.accepted) << best.detail;
+  EXPECT_EQ(best.search, "fewest_commands");
+  int rescued = 0;
+  for (std::uint64_t budget : {4u, 16u, 64u, 256u}) {
+    plan::Bounds b;
+    b.max_expansions = budget;
+    b.fallback = plan::Fallback::none;
+    Fixture f(file), g(file);
+    const auto cut = f.plan("reception_desk", "meeting_room", "paper", b);
+    b.fallback = plan::Fallback::greedy;
+    const auto fb = g.plan("reception_desk", "meeting_room", "paper", b);
+    if (cut.budget.empty()) {  // not cut: the fallback never ran
+      EXPECT_EQ(fb.search, "fewest_commands");
+      EXPECT_EQ(fb.detail, cut.detail);
+      EXPECT_EQ(fb.commands, cut.commands);
+      continue;
+    }
+    EXPECT_EQ(cut.search, "fewest_commands");
+    EXPECT_EQ(fb.search, "greedy") << budget;
+    EXPECT_NE(fb.detail.find("search stopped at the budget " + cut.budget), std::string::npos) << fb.detail;
+    EXPECT_LE(fb.expansions, cut.expansions + budget);  // its own budget, no more
+    if (fb.status == plan::Status::found && fb.validation.accepted) {
+      ++rescued;
+      EXPECT_EQ(fb.budget, "") << fb.detail;
+      EXPECT_GE(fb.commands.size(), best.commands.size()) << budget << ": shorter than the fewest commands";
+      EXPECT_NE(fb.detail.find("not known to have the fewest commands"), std::string::npos) << fb.detail;
+    } else {
+      EXPECT_TRUE(fb.status == plan::Status::budget_exhausted || fb.status == plan::Status::found) << fb.detail;
+    }
+  }
+  EXPECT_GT(rescued, 0) << "no budget at which the cut search left unknown what the fallback found";
 }
 
 TEST(Planner, AutoCommandBoundFollowsTheReferenceLength) {

@@ -101,6 +101,7 @@ TEST(StoreColumns, EveryTaskAndEpisodeFieldRoundTripsThroughTheFile) {
   p.validation_successes = 25;
   p.success_lb = 0.2625;
   p.accepted = true;
+  p.search = "greedy";
   t.wall_s = 27.5;
   auto& e = t.episodes[1];
   e.commands_issued = 31;
@@ -143,6 +144,7 @@ TEST(StoreColumns, EveryTaskAndEpisodeFieldRoundTripsThroughTheFile) {
   EXPECT_EQ(q.validation_successes, 25);
   EXPECT_EQ(q.success_lb, 0.2625);
   EXPECT_TRUE(q.accepted);
+  EXPECT_EQ(q.search, "greedy");
   EXPECT_EQ(back->wall_s, 27.5);
   ASSERT_EQ(back->episodes.size(), t.episodes.size());
   const auto& f = back->episodes[1];
@@ -304,6 +306,27 @@ TEST(StoreColumns, ASchema2FileReadsFailuresAsDefaults) {
   merge_databases(dir + "/v3.db", {path});
   EXPECT_EQ(table_columns(dir + "/v3.db", "episodes").size(), detail::episode_columns().size());
   EXPECT_EQ(ResultStore::open_read_only(dir + "/v3.db").task(t.task_id)->episodes[2].failure_x, t.episodes[2].final_x);
+}
+
+// A schema-3 file has no plan_search: its searches were all fewest-commands
+// ones, but it says nothing, so the field reads "" (not recorded).
+TEST(StoreColumns, ASchema3FileReadsPlanSearchAsNotRecorded) {
+  const auto dir = test::temp_dir("columns");
+  const std::string path = dir + "/v3.db";
+  auto t = sample_task();
+  t.plan.search = "greedy";
+  ResultStore::open(path, sample_meta()).write_tasks({t});
+  exec(path,
+       "PRAGMA journal_mode = DELETE; DROP VIEW episodes_full; ALTER TABLE tasks DROP COLUMN plan_search; "
+       "PRAGMA user_version = 3; PRAGMA journal_mode = WAL;");
+  EXPECT_THROW(ResultStore::open(path, sample_meta()), StoreError);
+  const auto back = ResultStore::open_read_only(path, true).task(t.task_id);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->plan.search, "");
+  EXPECT_EQ(back->plan.status, t.plan.status);
+  merge_databases(dir + "/v4.db", {path});
+  EXPECT_EQ(table_columns(dir + "/v4.db", "tasks").size(), detail::task_columns().size());
+  EXPECT_EQ(ResultStore::open_read_only(dir + "/v4.db").task(t.task_id)->plan.search, "");
 }
 
 }  // namespace

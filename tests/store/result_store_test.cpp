@@ -132,7 +132,7 @@ TEST(ResultStore, FileHeaderCarriesApplicationIdAndWal) {
   const std::string h = bytes_of(path).substr(0, 100);
   ASSERT_EQ(h.substr(0, 15), "SQLite format 3");
   EXPECT_EQ(h.substr(68, 4), "DEIX");        // PRAGMA application_id
-  EXPECT_EQ(static_cast<int>(h[63]), 3);      // PRAGMA user_version (schema 3)
+  EXPECT_EQ(static_cast<int>(h[63]), 4);      // PRAGMA user_version (schema 4)
   EXPECT_EQ(static_cast<int>(h[18]), 2);      // WAL
   EXPECT_FALSE(fs::exists(path + "-wal"));    // checkpointed on close
   for (const auto& f : fs::directory_iterator(dir))  // no temporary left behind

@@ -39,7 +39,16 @@ enum class Status {
 };
 const char* to_string(Status s);
 
+// What the planner does when its fewest-commands search is cut (a budget or
+// the candidate cap) before a plan was accepted (docs/planner.md).
+enum class Fallback {
+  none,    // report what the cut search had: unknown
+  greedy,  // search again, best first toward the goal, with budgets of its own: the first robust plan it finds
+};
+const char* to_string(Fallback f);
+
 struct Bounds {
+  Fallback fallback = Fallback::greedy;  // after a cut fewest-commands search
   int max_commands = 6;            // longest plan
   bool max_commands_auto = false;  // per pair: max(max_commands, from the reference length and tracking range)
   std::uint64_t max_expansions = 6000;       // search states expanded per pair and set
@@ -53,7 +62,8 @@ struct Bounds {
   bool validate_noise = true;      // false: one nominal rollout per candidate (the noise-free operator)
   int validation_runs = 20;        // rollouts per candidate at most (sequential: stops once the decision is known)
   double min_success = 0.8;        // accepted when the Wilson 95% lower bound of its success is at least this
-  int max_validated = 12;          // candidates validated per search before the best is chosen
+  int max_validated = 12;          // candidates validated per fewest-commands search before the best is chosen
+                                   // (the greedy fallback validates until one is accepted, within its budgets)
   // Budgets of each rollout: the evaluation's episode budget (experiment `episode`).
   std::uint64_t rollout_max_steps = 200000;  // control periods
   double rollout_max_time_s = 900.0;         // s of simulated time
@@ -93,6 +103,12 @@ struct Plan {
   std::uint64_t sim_steps = 0;         // control steps of the edges this search used (cached or not) and its rollouts
   std::uint64_t cache_hits = 0, cache_misses = 0;
   std::string chosen_from;             // "": this set's own search; else the subset whose plan was chosen
+  // The search whose result this is: "fewest_commands" (the plan has the
+  // fewest commands among the robust ones, or the proof or the cut is that
+  // search's), "greedy" (the fallback after a cut one: the first robust plan
+  // it found, not known to be the shortest); "" when none ran. A plan chosen
+  // from a subset carries the subset's.
+  std::string search;
 };
 
 // Results of nominal command simulations from exact states, shared by all
@@ -162,8 +178,9 @@ class Planner {
  private:
   struct Search;  // one lazy A* (planner.cpp)
   // length_limit: no plan longer than this is wanted (a subset already has a perfect one that long).
+  // may_fall_back: the greedy fallback may run when this search is cut (no subset has an accepted plan).
   Plan search(const world::Start& start, const world::Goal& goal, const std::vector<std::string>& set,
-              std::uint64_t pair_seed, int length_limit) const;
+              std::uint64_t pair_seed, int length_limit, bool may_fall_back) const;
 
   const sim::Simulator& sim_;
   const geo::FreeSpace& fs_;

@@ -74,6 +74,7 @@ struct CoverageRow {
   int no_plan_pairs = 0;           // proved: no command sequence within the bounds
   int budget_exhausted_pairs = 0;  // unknown: a budget ran out first
   int search_cut_pairs = 0;        // unknown: found, not covered, and no plan accepted before the search was cut
+  int greedy_pairs = 0;            // found by the greedy fallback after a cut search: not known to have the fewest commands
   int unreachable_pairs = 0;
   int no_visible_landmark_pairs = 0;
   int failed_pairs = 0;            // task error or crash (plan status error | crashed)

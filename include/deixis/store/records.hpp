@@ -51,6 +51,11 @@ struct PlanInfo {
   int validation_successes = 0;    // of those, reached the goal
   double success_lb = -1;          // Wilson 95% lower bound of the chosen plan's validation; -1 without a plan
   bool accepted = false;           // the chosen plan's lower bound met planner.min_success
+  // Store schema 4: the search whose result this is (plan::Plan::search):
+  // fewest_commands, or greedy (the fallback after a cut fewest-commands
+  // search; its plan is not known to have the fewest commands); "" where no
+  // search ran, and in files of older schemas.
+  std::string search;
 };
 
 // One noisy execution of the plan.
