@@ -102,6 +102,7 @@ void write_tasks_ndjson(const store::ResultStore& s, std::ostream& out) {
     j["plan_validation_successes"] = q.validation_successes;
     j["plan_success_lb"] = length(q.success_lb);
     j["plan_accepted"] = q.accepted;
+    j["plan_search"] = q.search;
     j["expansions"] = q.expansions;
     j["sim_steps"] = q.sim_steps;
     j["cache_hits"] = q.cache_hits;

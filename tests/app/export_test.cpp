@@ -110,7 +110,17 @@ TEST(ExportApp, NdjsonHasOneTypedObjectPerEpisode) {
   const auto store = store::ResultStore::open_read_only(sweep_db());
   EXPECT_EQ(static_cast<std::int64_t>(n), store.summary().episodes);
   EXPECT_EQ(static_cast<std::int64_t>(traced), store.summary().traces);
-  EXPECT_TRUE(std::filesystem::exists(dir + "/tasks.ndjson"));
+  std::istringstream tasks(read_file(dir + "/tasks.ndjson"));
+  std::size_t nt = 0;
+  while (std::getline(tasks, line)) {
+    const auto j = nlohmann::json::parse(line);
+    ++nt;
+    // Which search the row is (store schema 4): every searched pair has one.
+    const std::string search = j.at("plan_search");
+    if (j["plan_status"] == "found") EXPECT_TRUE(search == "fewest_commands" || search == "greedy") << line;
+    if (j["plan_status"] == "unreachable") EXPECT_EQ(search, "") << line;
+  }
+  EXPECT_EQ(static_cast<std::int64_t>(nt), store.summary().done);
 }
 
 TEST(ExportApp, OmplWritesOneLogPerPair) {
